@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(hexcp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(HEXCP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEXCP_TESTS "Build the tests" ON)
+
+find_package(Gecode 6.2 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_compile_options(-Wall -Wextra)
+if(HEXCP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The layers, each a library that depends only on those below it:
+#   mesh  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+file(GLOB HEXCP_MESH_SOURCES CONFIGURE_DEPENDS mesh/*.cpp)
+add_library(hexcp_mesh STATIC ${HEXCP_MESH_SOURCES})
+target_include_directories(hexcp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexcp_mesh PUBLIC Eigen3::Eigen)
+
+file(GLOB HEXCP_RULES_SOURCES CONFIGURE_DEPENDS propagators/*.cpp branchers/*.cpp symmetry/*.cpp)
+add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
+target_link_libraries(hexcp_rules PUBLIC hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
+
+file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
+add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
+target_link_libraries(hexcp_model PUBLIC hexcp_rules)
+
+file(GLOB HEXCP_SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
+add_library(hexcp_search STATIC ${HEXCP_SEARCH_SOURCES})
+target_link_libraries(hexcp_search PUBLIC hexcp_model)
+
+file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(hexcp ${HEXCP_APP_SOURCES})
+target_link_libraries(hexcp PRIVATE hexcp_search Boost::program_options)
+
+file(GLOB HEXCP_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
+foreach(src IN LISTS HEXCP_EXAMPLES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hexcp_search)
+endforeach()
+
+if(HEXCP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,202 @@
+// hexcp — the command: info, check and convert.
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "app/json.hpp"
+#include "app/options.hpp"
+#include "mesh/error.hpp"
+#include "mesh/hex_mesh.hpp"
+#include "mesh/io.hpp"
+#include "mesh/problem.hpp"
+#include "mesh/quad_mesh.hpp"
+
+namespace hexcp::app {
+
+namespace {
+
+/// What can be said about the existence of a hexahedral mesh.
+std::string existence(const QuadMesh& m, bool* exists_known, bool* exists) {
+  *exists_known = false;
+  *exists = false;
+  const bool sphere = m.components().size() == 1 && m.components()[0].genus == 0;
+  if (m.num_quads() % 2 == 1) {
+    *exists_known = true;
+    return "no hexahedral mesh exists: the boundary has an odd number of quads, and every set "
+           "of hexahedra is bounded by an even number";
+  }
+  if (sphere) {
+    *exists_known = *exists = true;
+    return "a hexahedral mesh of the ball exists: a sphere with an even number of quads "
+           "(Thurston 1993, Mitchell 1996)";
+  }
+  if (m.bipartite()) {
+    *exists_known = *exists = true;
+    return "a hexahedral mesh exists for any domain this surface bounds: its vertex graph is "
+           "bipartite, so every cycle is even, and Erickson's condition (2014: every "
+           "null-homologous cycle of the boundary has even length) holds";
+  }
+  return "undecided: by Erickson (2014) a mesh of the domain exists iff every cycle of the "
+         "boundary graph that is null-homologous in the domain has even length; this surface "
+         "has odd cycles, and whether one bounds depends on the domain";
+}
+
+}  // namespace
+
+int cmd_info(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  std::string file;
+  desc.add_options()("boundary", po::value(&file)->required(), "the quad surface")(
+      "json", "print one JSON object");
+  po::positional_options_description pos;
+  pos.add("boundary", 1);
+  po::variables_map vm;
+  int status;
+  if (!parse("info", "BOUNDARY [--json]", args, desc, pos, vm, &status)) return status;
+  try {
+    const QuadMesh m = QuadMesh::from_data(read_mesh(file));
+    const Problem pb(m, Limits{0, 0});
+    bool known, exists;
+    const std::string verdict = existence(m, &known, &exists);
+    std::vector<int> genus, comp_quads;
+    std::vector<std::string> parity;
+    for (auto& c : m.components()) {
+      genus.push_back(c.genus);
+      comp_quads.push_back(static_cast<int>(c.quads.size()));
+      parity.push_back(c.quads.size() % 2 ? "odd" : "even");
+    }
+    if (vm.count("json")) {
+      Json j;
+      j.str("file", file)
+          .num("vertices", m.num_vertices())
+          .num("edges", m.num_edges())
+          .num("quads", m.num_quads())
+          .num("components", static_cast<long long>(m.components().size()))
+          .nums("genus", genus)
+          .nums("component_quads", comp_quads)
+          .strs("quad_parity", parity)
+          .boolean("bipartite", m.bipartite())
+          .boolean("bounds_balls", m.bounds_balls())
+          .boolean("outward_known", m.outward_known())
+          .num("reoriented_quads", m.reoriented_quads());
+      if (known) j.boolean("mesh_exists", exists);
+      else j.null("mesh_exists");
+      j.str("existence", verdict).strs("obstructions", pb.obstructions());
+      std::cout << j.dump() << "\n";
+    } else {
+      std::cout << file << ":\n"
+                << "  vertices " << m.num_vertices() << ", edges " << m.num_edges() << ", quads "
+                << m.num_quads() << "\n"
+                << "  components " << m.components().size() << "\n";
+      for (size_t c = 0; c < m.components().size(); ++c) {
+        const auto& k = m.components()[c];
+        std::cout << "    component " << c + 1 << ": " << k.vertices.size() << " vertices, "
+                  << k.num_edges << " edges, " << k.quads.size() << " quads (" << parity[c]
+                  << "), Euler characteristic " << k.euler << ", genus " << k.genus
+                  << (k.bipartite ? ", bipartite" : ", not bipartite");
+        if (k.nesting > 0) std::cout << ", inside " << k.nesting << " other component(s)";
+        std::cout << "\n";
+      }
+      std::cout << "  vertex graph " << (m.bipartite() ? "bipartite" : "not bipartite") << "\n"
+                << "  orientation: "
+                << (m.outward_known() ? "outward (from coordinates)"
+                                      : "consistent (coordinates too flat to tell outward)")
+                << (m.reoriented_quads() ? ", " + std::to_string(m.reoriented_quads()) +
+                                               " quads reversed"
+                                         : "")
+                << "\n  " << verdict << "\n";
+      for (auto& o : pb.obstructions()) std::cout << "  no valid combinatorial mesh: " << o << "\n";
+    }
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "hexcp info: " << e.what() << "\n";
+    return exit_usage;
+  }
+}
+
+int cmd_check(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  std::string file;
+  std::vector<std::string> sols;
+  desc.add_options()("boundary", po::value(&file)->required(), "the quad surface")(
+      "solution", po::value(&sols)->required(), "hexahedral meshes to check")(
+      "json", "print one JSON object per solution file");
+  po::positional_options_description pos;
+  pos.add("boundary", 1).add("solution", -1);
+  po::variables_map vm;
+  int status;
+  if (!parse("check", "BOUNDARY SOLUTION... [--json]", args, desc, pos, vm, &status))
+    return status;
+  const bool json = vm.count("json") > 0;
+  QuadMesh b;
+  try {
+    b = QuadMesh::from_data(read_mesh(file));
+  } catch (const InputError& e) {
+    std::cerr << "hexcp check: " << e.what() << "\n";
+    return exit_usage;
+  }
+  int bad = 0;
+  for (const auto& s : sols) {
+    HexMeshReport r;
+    std::string read_error;
+    try {
+      MeshData d = read_mesh(s);
+      r = check_hex_mesh(b, d.hexes, static_cast<int>(d.points.size()));
+    } catch (const InputError& e) {
+      read_error = e.what();
+    }
+    const bool ok = read_error.empty() && r.valid;
+    if (!ok) ++bad;
+    if (json) {
+      Json j;
+      j.str("file", s).boolean("valid", ok);
+      if (!read_error.empty()) {
+        j.strs("failures", {read_error});
+      } else {
+        j.num("hexes", r.hexes)
+            .num("vertices", r.vertices)
+            .num("interior_vertices", r.interior_vertices)
+            .num("edges", r.edges)
+            .num("faces", r.faces)
+            .num("euler", r.euler)
+            .boolean("mirrored", r.mirrored)
+            .strs("failures", r.failures);
+      }
+      std::cout << j.dump() << "\n";
+    } else if (!read_error.empty()) {
+      std::cout << read_error << "\n";
+    } else if (ok) {
+      std::cout << s << ": valid: " << r.hexes << " hexahedra, " << r.interior_vertices
+                << " interior vertices, Euler characteristic " << r.euler
+                << (r.mirrored ? " (mirrored: every hexahedron is inverted)" : "") << "\n";
+    } else {
+      std::cout << s << ": INVALID (" << r.failures.size() << " failure"
+                << (r.failures.size() == 1 ? "" : "s") << ")\n";
+      for (auto& f : r.failures) std::cout << "  " << s << ": " << f << "\n";
+    }
+  }
+  return bad ? 1 : 0;
+}
+
+int cmd_convert(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  std::string in, out;
+  desc.add_options()("input", po::value(&in)->required(), "input file (.mesh, .obj, .off)")(
+      "output", po::value(&out)->required(), "output file (.mesh, .vtk, .obj, .off)");
+  po::positional_options_description pos;
+  pos.add("input", 1).add("output", 1);
+  po::variables_map vm;
+  int status;
+  if (!parse("convert", "IN OUT", args, desc, pos, vm, &status)) return status;
+  try {
+    write_mesh(out, read_mesh(in));
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "hexcp convert: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp convert: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace hexcp::app

@@ -1,0 +1,45 @@
+// hexcp — mesh core: files.
+//
+// In:  MEDIT .mesh (ASCII; Vertices, Quadrilaterals, Hexahedra; 1-based;
+//      keywords case-insensitive; '#' comments and blank lines allowed;
+//      Dimension must be 3), Wavefront .obj and .off quad surfaces.
+// Out: MEDIT .mesh and VTK legacy .vtk (unstructured grid, ASCII).
+// Every error is an InputError "file:line: message". Every output is
+// written to a temporary file in the same directory and renamed over the
+// target, so a killed run never leaves half a file.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "mesh/types.hpp"
+
+namespace hexcp {
+
+enum class MeshFormat { Medit, Obj, Off, Vtk };
+
+/// Format from the file name's extension (.mesh, .obj, .off, .vtk; case-
+/// insensitive). Throws InputError for anything else.
+MeshFormat format_of(const std::string& path);
+
+/// Reads any supported input format (by extension). Throws InputError.
+MeshData read_mesh(const std::string& path);
+
+MeshData read_medit(std::istream& in, const std::string& name);
+MeshData read_obj(std::istream& in, const std::string& name);
+MeshData read_off(std::istream& in, const std::string& name);
+
+void write_medit(std::ostream& out, const MeshData& m);
+void write_vtk(std::ostream& out, const MeshData& m);
+
+/// Writes `m` to `path` in the format of its extension (.mesh or .vtk),
+/// atomically. Throws InputError if the format cannot be written.
+void write_mesh(const std::string& path, const MeshData& m);
+
+/// Writes a file atomically: `fill` writes into a temporary file beside
+/// `path`, which is then renamed over `path`. Throws std::runtime_error on
+/// I/O failure (the temporary file is removed).
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
+
+}  // namespace hexcp

@@ -1,0 +1,300 @@
+// hexcp — mesh core: validation and topology of closed quad surfaces.
+#include "mesh/quad_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <sstream>
+
+#include "mesh/error.hpp"
+
+namespace hexcp {
+
+std::string where(const std::string& file, int line) {
+  if (file.empty()) return "";
+  if (line > 0) return file + ":" + std::to_string(line) + ": ";
+  return file + ": ";
+}
+
+namespace {
+
+std::string quad_name(const MeshData& d, int q) {
+  std::ostringstream s;
+  s << "quad " << q + 1 << " (";
+  for (int i = 0; i < 4; ++i) s << (i ? " " : "") << d.quads[q][i] + 1;
+  s << ")";
+  return s.str();
+}
+
+int line_of(const std::vector<int>& lines, int i) {
+  return i >= 0 && i < static_cast<int>(lines.size()) ? lines[i] : 0;
+}
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+}  // namespace
+
+double signed_volume(const std::vector<Vec3>& p, const std::vector<Quad>& quads,
+                     const std::vector<int>& which) {
+  double v = 0;
+  for (int q : which) {
+    const Quad& f = quads[q];
+    for (int t = 1; t <= 2; ++t) v += dot(p[f[0]], cross(p[f[t]], p[f[t + 1]]));
+  }
+  return v / 6.0;
+}
+
+double winding_number(const std::vector<Vec3>& p, const std::vector<Quad>& quads,
+                      const std::vector<int>& which, const Vec3& x) {
+  // Van Oosterom & Strackee's solid angle of each triangle.
+  double w = 0;
+  for (int q : which) {
+    const Quad& f = quads[q];
+    for (int t = 1; t <= 2; ++t) {
+      Vec3 a = sub(p[f[0]], x), b = sub(p[f[t]], x), c = sub(p[f[t + 1]], x);
+      double la = norm(a), lb = norm(b), lc = norm(c);
+      double num = dot(a, cross(b, c));
+      double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+      w += 2 * std::atan2(num, den);
+    }
+  }
+  return w / (4 * M_PI);
+}
+
+bool QuadMesh::bipartite() const {
+  return std::all_of(components_.begin(), components_.end(),
+                     [](const Component& c) { return c.bipartite; });
+}
+
+bool QuadMesh::bounds_balls() const {
+  return std::all_of(components_.begin(), components_.end(),
+                     [](const Component& c) { return c.genus == 0 && c.nesting == 0; });
+}
+
+MeshData QuadMesh::to_data() const {
+  MeshData d;
+  d.source = source_;
+  d.points = points_;
+  d.quads = quads_;
+  return d;
+}
+
+QuadMesh QuadMesh::from_data(const MeshData& d) {
+  const std::string& file = d.source;
+  const int nv = static_cast<int>(d.points.size());
+  const int nq = static_cast<int>(d.quads.size());
+  if (nq == 0) throw InputError(where(file, 0) + "the surface has no quadrilaterals");
+
+  // 1. Each quad: indices in range, 4 distinct vertices.
+  for (int q = 0; q < nq; ++q) {
+    for (int i = 0; i < 4; ++i)
+      if (d.quads[q][i] < 0 || d.quads[q][i] >= nv)
+        throw InputError(where(file, line_of(d.quad_line, q)) + "quad " + std::to_string(q + 1) +
+                         ": vertex index " + std::to_string(d.quads[q][i] + 1) +
+                         " out of range 1.." + std::to_string(nv));
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (d.quads[q][i] == d.quads[q][j])
+          throw InputError(where(file, line_of(d.quad_line, q)) + quad_name(d, q) +
+                           " has vertex " + std::to_string(d.quads[q][i] + 1) + " twice");
+  }
+
+  // 2. Every vertex is used.
+  std::vector<std::vector<int>> vquads(nv);
+  for (int q = 0; q < nq; ++q)
+    for (int v : d.quads[q]) vquads[v].push_back(q);
+  for (int v = 0; v < nv; ++v)
+    if (vquads[v].empty())
+      throw InputError(where(file, line_of(d.point_line, v)) + "vertex " + std::to_string(v + 1) +
+                       " is in no quadrilateral");
+
+  // 3. Every edge lies in exactly two quads.
+  std::map<std::array<int, 2>, std::vector<int>> edge_quads;
+  for (int q = 0; q < nq; ++q)
+    for (int i = 0; i < 4; ++i) {
+      int a = d.quads[q][i], b = d.quads[q][(i + 1) % 4];
+      edge_quads[{std::min(a, b), std::max(a, b)}].push_back(q);
+    }
+  for (auto& [e, qs] : edge_quads)
+    if (qs.size() != 2) {
+      std::ostringstream s;
+      s << "edge (" << e[0] + 1 << ", " << e[1] + 1 << ") lies in " << qs.size()
+        << " quadrilateral" << (qs.size() == 1 ? "" : "s") << " (";
+      for (size_t i = 0; i < qs.size(); ++i) s << (i ? ", " : "") << "quad " << qs[i] + 1;
+      s << "); a closed surface needs exactly 2"
+        << (qs.size() == 1 ? ": the surface has a hole there" : "");
+      throw InputError(where(file, line_of(d.quad_line, qs.front())) + s.str());
+    }
+
+  // 4. The link of each vertex is one cycle: the quads around v, adjacent
+  // when they share an edge at v, form a single cycle.
+  for (int v = 0; v < nv; ++v) {
+    const auto& qs = vquads[v];
+    std::vector<int> seen(qs.size(), 0);
+    // Walk from qs[0] across edges at v.
+    auto other_edges = [&](int q) {
+      const Quad& f = d.quads[q];
+      int i = static_cast<int>(std::find(f.begin(), f.end(), v) - f.begin());
+      return std::array<int, 2>{f[(i + 1) % 4], f[(i + 3) % 4]};
+    };
+    size_t visited = 0;
+    std::vector<int> stack{0};
+    seen[0] = 1;
+    while (!stack.empty()) {
+      int k = stack.back();
+      stack.pop_back();
+      ++visited;
+      for (int w : other_edges(qs[k])) {
+        auto& adj = edge_quads[{std::min(v, w), std::max(v, w)}];
+        for (int q2 : adj) {
+          int k2 = static_cast<int>(std::find(qs.begin(), qs.end(), q2) - qs.begin());
+          if (!seen[k2]) {
+            seen[k2] = 1;
+            stack.push_back(k2);
+          }
+        }
+      }
+    }
+    if (visited != qs.size())
+      throw InputError(where(file, line_of(d.point_line, v)) + "vertex " + std::to_string(v + 1) +
+                       " is not a manifold vertex: its quadrilaterals form more than one fan " +
+                       "(the surface is pinched there)");
+  }
+
+  QuadMesh m;
+  m.source_ = file;
+  m.points_ = d.points;
+  m.quads_ = d.quads;
+
+  // 5. Components (by quad adjacency) and a consistent orientation: across
+  // every edge, the two quads traverse it in opposite directions.
+  std::vector<int> qcomp(nq, -1);
+  std::vector<char> flip(nq, 0);
+  auto directed = [](const Quad& f, int a, int b) {
+    for (int i = 0; i < 4; ++i)
+      if (f[i] == a && f[(i + 1) % 4] == b) return true;
+    return false;
+  };
+  int ncomp = 0;
+  for (int s = 0; s < nq; ++s) {
+    if (qcomp[s] >= 0) continue;
+    std::queue<int> todo;
+    todo.push(s);
+    qcomp[s] = ncomp;
+    while (!todo.empty()) {
+      int q = todo.front();
+      todo.pop();
+      Quad f = m.quads_[q];
+      if (flip[q]) std::reverse(f.begin(), f.end());
+      for (int i = 0; i < 4; ++i) {
+        int a = f[i], b = f[(i + 1) % 4];
+        const auto& adj = edge_quads[{std::min(a, b), std::max(a, b)}];
+        int q2 = adj[0] == q ? adj[1] : adj[0];
+        // q2 must traverse b -> a.
+        bool same = directed(d.quads[q2], a, b);
+        char want = same ? 1 : 0;
+        if (qcomp[q2] < 0) {
+          qcomp[q2] = ncomp;
+          flip[q2] = want;
+          todo.push(q2);
+        } else if (flip[q2] != want) {
+          throw InputError(where(file, line_of(d.quad_line, q2)) +
+                           "the surface is not orientable: " + quad_name(d, q2) +
+                           " cannot be oriented consistently with " + quad_name(d, q) +
+                           " across edge (" + std::to_string(a + 1) + ", " +
+                           std::to_string(b + 1) + ")");
+        }
+      }
+    }
+    ++ncomp;
+  }
+  for (int q = 0; q < nq; ++q)
+    if (flip[q]) std::reverse(m.quads_[q].begin(), m.quads_[q].end());
+
+  for (auto& [e, qs] : edge_quads) m.edges_.push_back(e);
+
+  m.components_.resize(ncomp);
+  m.vertex_component_.assign(nv, -1);
+  for (int q = 0; q < nq; ++q) {
+    m.components_[qcomp[q]].quads.push_back(q);
+    for (int v : m.quads_[q]) m.vertex_component_[v] = qcomp[q];
+  }
+  for (int v = 0; v < nv; ++v) m.components_[m.vertex_component_[v]].vertices.push_back(v);
+  for (auto& e : m.edges_) m.components_[m.vertex_component_[e[0]]].num_edges++;
+
+  // 6. Euler characteristic, genus, bipartiteness per component.
+  std::vector<std::vector<int>> adj(nv);
+  for (auto& e : m.edges_) {
+    adj[e[0]].push_back(e[1]);
+    adj[e[1]].push_back(e[0]);
+  }
+  m.colouring_.assign(nv, -1);
+  for (auto& c : m.components_) {
+    c.euler = static_cast<int>(c.vertices.size()) - c.num_edges + static_cast<int>(c.quads.size());
+    c.genus = (2 - c.euler) / 2;
+    // BFS 2-colouring.
+    bool ok = true;
+    std::vector<int> col(nv, -1);
+    std::queue<int> todo;
+    col[c.vertices[0]] = 0;
+    todo.push(c.vertices[0]);
+    while (!todo.empty()) {
+      int v = todo.front();
+      todo.pop();
+      for (int w : adj[v]) {
+        if (col[w] < 0) {
+          col[w] = 1 - col[v];
+          todo.push(w);
+        } else if (col[w] == col[v]) {
+          ok = false;
+        }
+      }
+    }
+    c.bipartite = ok;
+    if (ok)
+      for (int v : c.vertices) m.colouring_[v] = col[v];
+  }
+
+  // 7. Outward orientation from coordinates. A component enclosed by an
+  // even number of others bounds the domain from outside (positive
+  // volume); by an odd number, it bounds a hole (negative volume).
+  bool known = true;
+  std::vector<double> vol(ncomp);
+  double scale = 0;
+  for (auto& p : m.points_) scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  for (int c = 0; c < ncomp; ++c) {
+    vol[c] = signed_volume(m.points_, m.quads_, m.components_[c].quads);
+    if (!(std::abs(vol[c]) > 1e-12 * std::max(1.0, scale * scale * scale))) known = false;
+  }
+  for (int c = 0; c < ncomp; ++c) {
+    int enclosing = 0;
+    if (known) {
+      const Vec3& p = m.points_[m.components_[c].vertices[0]];
+      for (int o = 0; o < ncomp; ++o)
+        if (o != c &&
+            std::abs(winding_number(m.points_, m.quads_, m.components_[o].quads, p)) > 0.5)
+          ++enclosing;
+    }
+    m.components_[c].nesting = known ? enclosing : -1;
+    if (known) {
+      bool want_positive = enclosing % 2 == 0;
+      if ((vol[c] > 0) != want_positive)
+        for (int q : m.components_[c].quads) {
+          std::reverse(m.quads_[q].begin(), m.quads_[q].end());
+          flip[q] = !flip[q];
+        }
+    }
+  }
+  m.outward_known_ = known;
+  m.reoriented_ = static_cast<int>(std::count(flip.begin(), flip.end(), 1));
+  return m;
+}
+
+}  // namespace hexcp

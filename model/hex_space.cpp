@@ -1,0 +1,79 @@
+// hexcp — model: the Gecode space.
+#include "model/hex_space.hpp"
+
+#include <gecode/minimodel.hh>
+
+#include "mesh/error.hpp"
+#include "propagators/edge_diagonal_disjoint.hpp"
+#include "propagators/face_match.hpp"
+#include "symmetry/interior_precedence.hpp"
+
+using namespace Gecode;
+
+namespace hexcp {
+
+std::vector<std::string> RuleSet::names() const {
+  std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match"};
+  if (front_bound) r.push_back("front-bound");
+  if (builtin_precedence) r.push_back("fresh-label-precedence");
+  if (gecode_precede) r.push_back("gecode-precede");
+  return r;
+}
+
+RuleSet resolve_rules(const Problem&, const ModelOptions& opt) {
+  RuleSet r;
+  r.front_bound = opt.front_bound;
+  r.builtin_precedence = opt.builtin_precedence;
+  r.gecode_precede = opt.gecode_precede;
+  const branch::FrontHeuristic* h =
+      opt.front.empty() ? branch::front_heuristics().front() : branch::find_front_heuristic(opt.front);
+  if (!h) {
+    std::string known;
+    for (auto* k : branch::front_heuristics()) known += (known.empty() ? "" : ", ") + k->name();
+    throw InputError("unknown front heuristic '" + opt.front + "' (known: " + known + ")");
+  }
+  r.front = h->name();
+  return r;
+}
+
+HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink)
+    : pb_(&pb), x_(*this, 8 * pb.slots(), 0, std::max(pb.labels() - 1, 0)) {
+  const RuleSet rules = resolve_rules(pb, opt);
+  if (!pb.obstructions().empty()) {
+    fail();
+    return;
+  }
+  IntVarArgs x(x_);
+  for (int k = 0; k < pb.slots(); ++k) distinct(*this, x.slice(8 * k, 1, 8), opt.distinct_level);
+  prop::edge_diagonal_disjoint(*this, x, pb);
+  prop::face_match(*this, x, pb);
+  if (rules.gecode_precede) sym::post_interior_precedence(*this, x, pb);
+
+  branch::FrontBrancherOptions bo;
+  bo.heuristic = branch::find_front_heuristic(rules.front);
+  bo.builtin_precedence = rules.builtin_precedence;
+  bo.front_bound = rules.front_bound;
+  bo.vertex_order = opt.vertex_order;
+  bo.value_order = opt.value_order;
+  bo.sink = &sink;
+  branch::front_brancher(*this, x, pb, bo);
+}
+
+HexSpace::HexSpace(HexSpace& s) : Space(s), pb_(s.pb_) { x_.update(*this, s.x_); }
+
+Space* HexSpace::copy() { return new HexSpace(*this); }
+
+std::vector<Hex> HexSpace::complete_hexes() const {
+  std::vector<Hex> out;
+  for (int k = 0; k < pb_->slots(); ++k) {
+    Hex h;
+    for (int i = 0; i < 8; ++i) {
+      if (!x_[8 * k + i].assigned()) return out;
+      h[i] = x_[8 * k + i].val();
+    }
+    out.push_back(h);
+  }
+  return out;
+}
+
+}  // namespace hexcp

@@ -1,0 +1,68 @@
+// hexcp — model: the Gecode space that enumerates the combinatorial
+// hexahedral meshes of a boundary (thesis, Chapter 4.1).
+//
+// Variables: 8 vertex labels per hexahedron slot, in VTK order; labels
+// 0..nb-1 are the boundary's vertices, nb..n-1 interior ones. Slots are
+// filled in order by the front brancher; a solution uses the first k of
+// them. The Problem (boundary, limits, tables) is shared read-only by every
+// space. Which rules are posted is chosen by ModelOptions; the rules' state
+// lives in the propagators and the brancher, not here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <gecode/int.hh>
+
+#include "branchers/front_brancher.hpp"
+#include "mesh/problem.hpp"
+
+namespace hexcp {
+
+/// A rule's switch: on, off, or decided from the boundary (see docs/model.md).
+enum class Switch { Auto, On, Off };
+
+struct ModelOptions {
+  /// Front heuristic by name (branchers/front_heuristic.hpp); "" = default.
+  std::string front;
+  branch::VertexOrder vertex_order = branch::VertexOrder::MinDomain;
+  branch::ValueOrder value_order = branch::ValueOrder::Increasing;
+  /// Fail when the slots left cannot close the front (6 quads each).
+  bool front_bound = true;
+  /// Symmetry breaking of interior labels: built into the brancher, or
+  /// Gecode's precede() over the slot variables (counts must agree).
+  bool builtin_precedence = true;
+  bool gecode_precede = false;
+  /// Vertex distinctness within a hexahedron with Gecode's distinct().
+  Gecode::IntPropLevel distinct_level = Gecode::IPL_VAL;
+};
+
+/// The rules actually posted for a problem and options (Auto resolved).
+struct RuleSet {
+  bool front_bound = true;
+  bool builtin_precedence = true;
+  bool gecode_precede = false;
+  std::string front;
+  std::vector<std::string> names() const;  ///< for reports: every rule on
+};
+
+RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt);
+
+class HexSpace : public Gecode::Space {
+ protected:
+  const Problem* pb_;
+  Gecode::IntVarArray x_;
+
+ public:
+  /// Posts the model. Throws InputError for an unknown front heuristic.
+  HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink);
+  HexSpace(HexSpace& s);
+  Gecode::Space* copy() override;
+
+  const Problem& problem() const { return *pb_; }
+  const Gecode::IntVarArray& vars() const { return x_; }
+  /// The completely assigned slots, as hexahedra.
+  std::vector<Hex> complete_hexes() const;
+};
+
+}  // namespace hexcp

@@ -1,0 +1,20 @@
+find_package(doctest 2.4 REQUIRED)
+include(doctest)
+file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(hexcp_tests main.cpp ${HEXCP_TEST_SOURCES})
+target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexcp_tests PRIVATE hexcp_search doctest::doctest)
+target_compile_definitions(hexcp_tests PRIVATE
+  HEXCP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HEXCP_BINARY="$<TARGET_FILE:hexcp>")
+add_dependencies(hexcp_tests hexcp)
+# One ctest entry per doctest test case, so that ctest -j runs them in parallel.
+doctest_discover_tests(hexcp_tests)
+
+# Command-line tests: each tests/cli/NAME.sh gets the hexcp binary and the source tree.
+file(GLOB HEXCP_SHELL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(t IN LISTS HEXCP_SHELL_TESTS)
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${t} $<TARGET_FILE:hexcp> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
+endforeach()
