@@ -18,6 +18,12 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra)
+# Bit rows are counted with popcount: use the instruction on x86-64 (every
+# x86-64 processor since 2008 has it). -DHEXCP_POPCNT=OFF for older ones.
+option(HEXCP_POPCNT "Use the popcnt instruction on x86-64" ON)
+if(HEXCP_POPCNT AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-mpopcnt)
+endif()
 if(HEXCP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

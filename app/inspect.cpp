@@ -9,6 +9,8 @@
 #include "mesh/io.hpp"
 #include "mesh/problem.hpp"
 #include "mesh/quad_mesh.hpp"
+#include "mesh/topology.hpp"
+#include "model/hex_space.hpp"
 
 namespace hexcp::app {
 
@@ -40,6 +42,66 @@ std::string existence(const QuadMesh& m, bool* exists_known, bool* exists) {
          "has odd cycles, and whether one bounds depends on the domain";
 }
 
+/// Whether a topological rule is posted by default, whether it is sound
+/// for the domain this surface bounds (-1: cannot tell), and why.
+struct RuleVerdict {
+  bool on = false;
+  int sound = -1;
+  std::string reason;
+};
+
+RuleVerdict bipartite_verdict(const QuadMesh& m, bool on) {
+  RuleVerdict v;
+  v.on = on;
+  if (m.bounds_balls()) {
+    v.sound = 1;
+    v.reason = "on by default: every mesh of a ball has a bipartite vertex graph (Eppstein 1999)";
+  } else if (!m.bipartite()) {
+    v.sound = 0;
+    v.reason = "off by default, and unsound here: the boundary's vertex graph is not bipartite, so "
+               "no mesh of this domain is, while meshes may exist (Erickson 2014 only asks the "
+               "null-homologous cycles of the boundary to be even); --bipartite would reject "
+               "every mesh";
+  } else {
+    v.sound = 1;
+    v.reason = "off by default (the domain is not a union of balls); sound with --bipartite: the "
+               "boundary is bipartite and every cycle of a mesh of a domain in R^3 is "
+               "Z2-homologous to a boundary cycle (as in a handlebody), so every cycle is even";
+  }
+  if (on && !m.bounds_balls()) v.reason = "on by request; " + v.reason;
+  return v;
+}
+
+RuleVerdict homology_verdict(const QuadMesh& m, bool on) {
+  RuleVerdict v;
+  v.on = on;
+  bool nested = false, unknown = false;
+  for (const auto& c : m.components()) {
+    if (c.nesting < 0) unknown = true;
+    if (c.nesting > 0) nested = true;
+  }
+  if (m.bounds_balls()) {
+    v.sound = 1;
+    v.reason = "on by default: in a mesh of a ball every 2-cycle of quads bounds a set of "
+               "hexahedra, so it has an even number of quads";
+  } else if (nested) {
+    v.sound = 0;
+    v.reason = "off by default, and unsound here: a component encloses another, so "
+               "H2(domain; Z2) != 0 (in a hollow ball the outer sphere is a 2-cycle that bounds "
+               "no hexahedra) and --homology could reject valid meshes";
+  } else if (unknown) {
+    v.reason = "off by default: the coordinates do not tell whether a component encloses "
+               "another; --homology is sound only if none does (then H2(domain; Z2) = 0)";
+  } else {
+    v.sound = 1;
+    v.reason = "off by default (the domain is not a union of balls); sound with --homology: no "
+               "component encloses another, so H2(domain; Z2) = 0 (as for handlebodies) and "
+               "every 2-cycle bounds";
+  }
+  if (on && !m.bounds_balls()) v.reason = "on by request; " + v.reason;
+  return v;
+}
+
 }  // namespace
 
 int cmd_info(const std::vector<std::string>& args) {
@@ -57,6 +119,13 @@ int cmd_info(const std::vector<std::string>& args) {
     const Problem pb(m, Limits{0, 0});
     bool known, exists;
     const std::string verdict = existence(m, &known, &exists);
+    const RuleSet defaults = resolve_rules(pb, ModelOptions{});
+    const RuleVerdict bip = bipartite_verdict(m, defaults.bipartite);
+    const RuleVerdict hom = homology_verdict(m, defaults.homology);
+    auto sound_json = [](Json& j, const std::string& k, int s) {
+      if (s < 0) j.null(k);
+      else j.boolean(k, s == 1);
+    };
     std::vector<int> genus, comp_quads;
     std::vector<std::string> parity;
     for (auto& c : m.components()) {
@@ -81,6 +150,12 @@ int cmd_info(const std::vector<std::string>& args) {
       if (known) j.boolean("mesh_exists", exists);
       else j.null("mesh_exists");
       j.str("existence", verdict).strs("obstructions", pb.obstructions());
+      j.boolean("bipartite_default", bip.on);
+      sound_json(j, "bipartite_sound", bip.sound);
+      j.str("bipartite_reason", bip.reason);
+      j.boolean("homology_default", hom.on);
+      sound_json(j, "homology_sound", hom.sound);
+      j.str("homology_reason", hom.reason);
       std::cout << j.dump() << "\n";
     } else {
       std::cout << file << ":\n"
@@ -105,6 +180,9 @@ int cmd_info(const std::vector<std::string>& args) {
                                          : "")
                 << "\n  " << verdict << "\n";
       for (auto& o : pb.obstructions()) std::cout << "  no valid combinatorial mesh: " << o << "\n";
+      std::cout << "  search rules:\n"
+                << "    bipartite: " << bip.reason << "\n"
+                << "    z2-homology: " << hom.reason << "\n";
     }
     return 0;
   } catch (const InputError& e) {
@@ -119,14 +197,17 @@ int cmd_check(const std::vector<std::string>& args) {
   std::vector<std::string> sols;
   desc.add_options()("boundary", po::value(&file)->required(), "the quad surface")(
       "solution", po::value(&sols)->required(), "hexahedral meshes to check")(
-      "json", "print one JSON object per solution file");
+      "json", "print one JSON object per solution file")(
+      "topology",
+      "also check the topological invariants of meshes of balls: a bipartite vertex graph and "
+      "no 2-cycle with an odd number of quads (on a boundary of balls, failing one is an error)");
   po::positional_options_description pos;
   pos.add("boundary", 1).add("solution", -1);
   po::variables_map vm;
   int status;
-  if (!parse("check", "BOUNDARY SOLUTION... [--json]", args, desc, pos, vm, &status))
+  if (!parse("check", "BOUNDARY SOLUTION... [--json] [--topology]", args, desc, pos, vm, &status))
     return status;
-  const bool json = vm.count("json") > 0;
+  const bool json = vm.count("json") > 0, topology = vm.count("topology") > 0;
   QuadMesh b;
   try {
     b = QuadMesh::from_data(read_mesh(file));
@@ -137,15 +218,32 @@ int cmd_check(const std::vector<std::string>& args) {
   int bad = 0;
   for (const auto& s : sols) {
     HexMeshReport r;
+    TopologyReport t;
     std::string read_error;
     try {
       MeshData d = read_mesh(s);
       r = check_hex_mesh(b, d.hexes, static_cast<int>(d.points.size()));
+      if (topology) t = check_topology(b.quads(), d.hexes, static_cast<int>(d.points.size()));
     } catch (const InputError& e) {
       read_error = e.what();
     }
     const bool ok = read_error.empty() && r.valid;
-    if (!ok) ++bad;
+    // On a boundary of balls both invariants are necessary: a mesh that
+    // fails one is a mesh of another 3-manifold.
+    const bool topo_ok = !topology || !read_error.empty() || (t.bipartite && t.even_2cycles);
+    if (!ok || (!topo_ok && b.bounds_balls())) ++bad;
+    auto topology_line = [&] {
+      std::string l = std::string("vertex graph ") + (t.bipartite ? "bipartite" : "NOT bipartite") +
+                      "; " +
+                      (t.even_2cycles
+                           ? "every 2-cycle has an even number of quads"
+                           : "a 2-cycle with an odd number of quads (" +
+                                 std::to_string(t.odd_cycle_quads) + ")") +
+                      " (" + std::to_string(t.quads) + " quads, 2-cycle space of dimension " +
+                      std::to_string(t.cycle_rank) + ")";
+      if (!topo_ok && b.bounds_balls()) l += ": NOT A MESH OF A BALL";
+      return l;
+    };
     if (json) {
       Json j;
       j.str("file", s).boolean("valid", ok);
@@ -160,6 +258,12 @@ int cmd_check(const std::vector<std::string>& args) {
             .num("euler", r.euler)
             .boolean("mirrored", r.mirrored)
             .strs("failures", r.failures);
+        if (topology)
+          j.boolean("bipartite", t.bipartite)
+              .boolean("even_2cycles", t.even_2cycles)
+              .num("odd_2cycle_quads", t.odd_cycle_quads)
+              .num("z2_cycle_rank", t.cycle_rank)
+              .boolean("topology_ok", topo_ok);
       }
       std::cout << j.dump() << "\n";
     } else if (!read_error.empty()) {
@@ -168,10 +272,12 @@ int cmd_check(const std::vector<std::string>& args) {
       std::cout << s << ": valid: " << r.hexes << " hexahedra, " << r.interior_vertices
                 << " interior vertices, Euler characteristic " << r.euler
                 << (r.mirrored ? " (mirrored: every hexahedron is inverted)" : "") << "\n";
+      if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
     } else {
       std::cout << s << ": INVALID (" << r.failures.size() << " failure"
                 << (r.failures.size() == 1 ? "" : "s") << ")\n";
       for (auto& f : r.failures) std::cout << "  " << s << ": " << f << "\n";
+      if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
     }
   }
   return bad ? 1 : 0;

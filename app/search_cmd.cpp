@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "app/commands.hpp"
 #include "app/json.hpp"
@@ -65,10 +66,16 @@ int cmd_search(const std::vector<std::string>& args) {
       "precedence", po::value(&precedence)->default_value("builtin"),
       "interior-label symmetry breaking: builtin (in the brancher)|gecode (precede())|none")(
       "no-front-bound", "do not fail when the slots left cannot close the front")(
+      "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
+      "no-bipartite", "drop the bipartite rule")(
+      "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
+      "no-homology", "drop the Z2-homology rule")(
+      "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "time-limit", po::value(&time_limit)->default_value(0), "stop after S seconds (0 = none)")(
       "progress", po::value(&progress)->default_value(5),
       "progress on stderr every S seconds (0 = never)")(
       "copy-distance", po::value<unsigned>()->default_value(8), "Gecode's recomputation c_d")(
+      "adaptive-distance", po::value<unsigned>()->default_value(2), "Gecode's adaptive recomputation a_d")(
       "json", "last stdout line: one JSON object with the statistics")(
       "quiet,q", "no progress and no per-solution lines");
   po::positional_options_description pos;
@@ -84,6 +91,15 @@ int cmd_search(const std::vector<std::string>& args) {
   ModelOptions mo;
   mo.front = front;
   mo.front_bound = vm.count("no-front-bound") == 0;
+  for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo.bipartite},
+                             std::tuple{"homology", "no-homology", &mo.homology}}) {
+    if (vm.count(on) && vm.count(off)) {
+      std::cerr << "hexcp search: --" << on << " and --" << off << " contradict each other\n";
+      return exit_usage;
+    }
+    *sw = vm.count(on) ? Switch::On : vm.count(off) ? Switch::Off : Switch::Auto;
+  }
+  mo.front_lookahead = vm.count("no-front-lookahead") == 0;
   if (precedence == "builtin") {
   } else if (precedence == "gecode") {
     mo.builtin_precedence = false;
@@ -133,6 +149,7 @@ int cmd_search(const std::vector<std::string>& args) {
   so.limit = limit;
   so.time_limit_s = time_limit;
   so.copy_distance = vm["copy-distance"].as<unsigned>();
+  so.adaptive_distance = vm["adaptive-distance"].as<unsigned>();
   so.progress_every_s = quiet ? 0 : progress;
   so.interrupt = &g_interrupt;
 

@@ -8,6 +8,8 @@
 #include "propagators/face_match.hpp"
 #include "symmetry/interior_precedence.hpp"
 
+#include "propagators/space_alloc.hpp"
+
 using namespace Gecode;
 
 namespace hexcp::branch {
@@ -66,42 +68,35 @@ class FrontBrancher : public Brancher {
     }
   }
 
-  FrontState state(int fresh) const {
-    const PairRelations* rel = nullptr;
-    static thread_local bits::Word dummy;
-    (void)dummy;
-    return FrontState{*pb_, front_, rel, fresh};
-  }
-
  public:
   FrontBrancher(Home home, const IntVarArgs& x, const Problem& pb, const FrontBrancherOptions& opt)
       : Brancher(home), pb_(&pb), opt_(opt), slots_(x.size() / 8), done_(0),
         rel_(nullptr), next_fresh_(pb.nb()), broken_(false) {
     if (!opt_.heuristic) opt_.heuristic = front_heuristics().front();
-    x_ = static_cast<Space&>(home).alloc<Int::IntView>(x.size());
+    x_ = prop::raw_alloc<Int::IntView>(home, x.size());
     for (int i = 0; i < x.size(); ++i) x_[i] = Int::IntView(x[i]);
     front_ = prop::boundary_quad_table(home, pb, slots_);
-    if (opt_.heuristic->needs_relations()) {
-      rel_ = static_cast<Space&>(home).alloc<bits::Word>(PairRelations::size_words(pb));
+    if (opt_.heuristic->needs_relations() || opt_.front_lookahead) {
+      rel_ = prop::raw_alloc<bits::Word>(home, PairRelations::size_words(pb));
       PairRelations(rel_, pb.labels(), pb.words()).init(pb);
     }
-    hexes_ = static_cast<Space&>(home).alloc<int>(8 * std::max(slots_, 1));
+    hexes_ = prop::raw_alloc<int>(home, 8 * std::max(slots_, 1));
   }
 
   FrontBrancher(Space& home, FrontBrancher& b)
       : Brancher(home, b), pb_(b.pb_), opt_(b.opt_), slots_(b.slots_), done_(b.done_),
         next_fresh_(b.next_fresh_), broken_(b.broken_) {
     const int n = 8 * (slots_ - done_);
-    x_ = home.alloc<Int::IntView>(std::max(n, 1));
+    x_ = prop::raw_alloc<Int::IntView>(home, std::max(n, 1));
     for (int i = 0; i < n; ++i) x_[i].update(home, b.x_[i]);
-    front_ = prop::copy_quad_table(home, b.front_, pb_->labels());
+    front_ = prop::copy_quad_table(home, b.front_, pb_->labels(), slots_ - done_);
     rel_ = nullptr;
     if (b.rel_) {
       const std::size_t words = PairRelations::size_words(*pb_);
-      rel_ = home.alloc<bits::Word>(words);
+      rel_ = prop::raw_alloc<bits::Word>(home, words);
       bits::copy(rel_, b.rel_, static_cast<int>(words));
     }
-    hexes_ = home.alloc<int>(8 * std::max(slots_, 1));
+    hexes_ = prop::raw_alloc<int>(home, 8 * std::max(slots_, 1));
     std::copy(b.hexes_, b.hexes_ + 8 * done_, hexes_);
   }
 
@@ -128,7 +123,18 @@ class FrontBrancher : public Brancher {
     if (done_ == slots_ || (opt_.front_bound && front_.num_open() > 6 * (slots_ - done_)))
       return new FrontChoice(*this, FrontChoice::Fail, 1);
     const PairRelations rel(rel_, pb_->labels(), pb_->words());
-    const FrontState s{*pb_, front_, rel_ ? &rel : nullptr, next_fresh_};
+    FrontState s{*pb_, front_, rel_ ? &rel : nullptr, next_fresh_};
+    std::vector<int> scores;
+    if (opt_.front_lookahead) {
+      scores.assign(front_.size(), -1);
+      for (int q = 0; q < front_.size(); ++q) {
+        if (!front_.is_open(q)) continue;
+        auto c = glue_candidates(s, q);
+        scores[q] = *std::min_element(c.begin(), c.end());
+        if (scores[q] == 0) return new FrontChoice(*this, FrontChoice::Fail, 1);
+      }
+      s.min_candidates = scores.data();
+    }
     const int q = opt_.heuristic->select(s);
     auto* c = new FrontChoice(*this, FrontChoice::Glue, 1);
     c->slot = done_;
@@ -194,19 +200,23 @@ class FrontBrancher : public Brancher {
     return c;
   }
 
+  /// Sets vertex pos of slot k. Recomputation replays commits and may then
+  /// propagate at other points than the original exploration did, so slot
+  /// k may already be complete here: then the label is checked instead.
+  ExecStatus assign(Space& home, int k, int pos, int label) {
+    if (k < done_) return hexes_[8 * k + pos] == label ? ES_OK : ES_FAILED;
+    GECODE_ME_CHECK(x_[8 * (k - done_) + pos].eq(home, label));
+    return ES_OK;
+  }
+
   ExecStatus commit(Space& home, const Choice& ch, unsigned int a) override {
     const auto& c = static_cast<const FrontChoice&>(ch);
     switch (c.kind) {
-      case FrontChoice::Glue: {
-        Int::IntView* v = x_ + 8 * (c.slot - done_);
-        for (int i = 0; i < 4; ++i) GECODE_ME_CHECK(v[i].eq(home, c.values[i]));
+      case FrontChoice::Glue:
+        for (int i = 0; i < 4; ++i) GECODE_ES_CHECK(assign(home, c.slot, i, c.values[i]));
         return ES_OK;
-      }
-      case FrontChoice::Vertex: {
-        Int::IntView* v = x_ + 8 * (c.slot - done_);
-        GECODE_ME_CHECK(v[c.pos].eq(home, c.values[a]));
-        return ES_OK;
-      }
+      case FrontChoice::Vertex:
+        return assign(home, c.slot, c.pos, c.values[a]);
       case FrontChoice::Solution:
         opt_.sink->found(c.hexes, c.interior);
         return ES_FAILED;
@@ -250,3 +260,4 @@ void front_brancher(Home home, const IntVarArgs& x, const Problem& pb,
 }
 
 }  // namespace hexcp::branch
+

@@ -13,7 +13,12 @@
 // parallel workers never pause on a solution (see docs/model.md). A front
 // left with all slots used is a failure; with the front bound, so is a
 // front of more than 6 quads per slot left (each hexahedron removes at most
-// 6 quads from the front: sound for every domain).
+// 6 quads from the front: sound for every domain). With the front look-ahead,
+// so is a front quad that no hexahedron can be glued to: one of its four free
+// vertices has no candidate left among the labels used and the next fresh
+// one, by the pair relations (sound for every domain: the relations only
+// grow, and a label created later has no relation now, so the fresh label
+// stands for it).
 //
 // State (copied with the space): the front (a QuadTable), the relations
 // when the heuristic reads them, the completed hexahedra and the next
@@ -36,6 +41,8 @@ struct FrontBrancherOptions {
   const FrontHeuristic* heuristic = nullptr;  ///< default: the first registered
   bool builtin_precedence = true;  ///< offer only the next fresh interior label
   bool front_bound = true;         ///< fail when 6 * (slots left) < front size
+  /// Fail when some front quad has a free vertex without candidates.
+  bool front_lookahead = true;
   VertexOrder vertex_order = VertexOrder::MinDomain;
   ValueOrder value_order = ValueOrder::Increasing;
   SolutionSink* sink = nullptr;    ///< receives every solution (required)

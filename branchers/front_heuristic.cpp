@@ -12,6 +12,28 @@ std::array<int, 4> glue_candidates(const FrontState& s, int q) {
   // Face 0 of the cube is (v0, v3, v2, v1): the glued vertices.
   const int fixed[4] = {c[0], c[3], c[2], c[1]};
   std::array<int, 4> out{};
+  const int limit = std::min(n, s.next_fresh + 1);
+  if (w == 1) {
+    // One word per row: the common case, without loops over words.
+    using PR = PairRelations;
+    const PairRelations& r = *s.relations;
+    bits::Word f[4][3], self = 0;
+    for (int i = 0; i < 4; ++i) {
+      const bits::Word e = *r.row(PR::E, fixed[i]), dq = *r.row(PR::DQ, fixed[i]),
+                       dh = *r.row(PR::DH, fixed[i]);
+      f[i][0] = dq | dh;       // the pair is an edge
+      f[i][1] = e | dh;        // a face diagonal
+      f[i][2] = e | dq | dh;   // an interior diagonal
+      self |= bits::Word(1) << fixed[i];
+    }
+    const bits::Word mask = limit >= 64 ? ~bits::Word(0) : (bits::Word(1) << limit) - 1;
+    for (int j = 4; j < 8; ++j) {
+      bits::Word forb = self;
+      for (int i = 0; i < 4; ++i) forb |= f[i][static_cast<int>(cube::kind[i][j]) - 1];
+      out[j - 4] = std::popcount(~forb & mask);
+    }
+    return out;
+  }
   bits::Word forb[bits::words_for(Problem::max_labels)];
   for (int j = 4; j < 8; ++j) {
     bits::clear(forb, w);
@@ -19,11 +41,13 @@ std::array<int, 4> glue_candidates(const FrontState& s, int q) {
       s.relations->forbidden_into(forb, cube::kind[i][j], fixed[i]);
       bits::set(forb, fixed[i]);
     }
-    // Candidates: labels below next_fresh and next_fresh itself if any.
-    int limit = std::min(n, s.next_fresh + 1);
+    // Candidates: labels below next_fresh, and next_fresh itself if any.
     int count = 0;
-    for (int b = 0; b < limit; ++b)
-      if (!bits::test(forb, b)) ++count;
+    for (int k = 0; 64 * k < limit; ++k) {
+      const int rest = limit - 64 * k;
+      const bits::Word mask = rest >= 64 ? ~bits::Word(0) : (bits::Word(1) << rest) - 1;
+      count += std::popcount(~forb[k] & mask);
+    }
     out[j - 4] = count;
   }
   return out;
@@ -67,8 +91,13 @@ class Fewest : public FrontHeuristic {
     int best = -1, best_score = INT_MAX;
     for (int q = 0; q < s.front.size(); ++q) {
       if (!s.front.is_open(q)) continue;
-      auto c = glue_candidates(s, q);
-      int score = *std::min_element(c.begin(), c.end());
+      int score;
+      if (s.min_candidates) {
+        score = s.min_candidates[q];
+      } else {
+        auto c = glue_candidates(s, q);
+        score = *std::min_element(c.begin(), c.end());
+      }
       if (score < best_score) {
         best = q;
         best_score = score;

@@ -23,6 +23,9 @@ struct FrontState {
   const QuadTable& front;         ///< open quads are the front
   const PairRelations* relations; ///< null unless needs_relations()
   int next_fresh;                 ///< the label a new interior vertex would get
+  /// If not null: for each quad, the fewest candidates of its free
+  /// vertices (min of glue_candidates), -1 for closed quads.
+  const int* min_candidates = nullptr;
 };
 
 class FrontHeuristic {

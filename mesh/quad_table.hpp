@@ -34,11 +34,12 @@ class QuadTable {
     std::fill(head_, head_ + n_, -1);
   }
 
-  /// Copies the used part of `o` into fresh memory of the same capacity.
-  void copy_from(const QuadTable& o, Record* records, int* head) {
+  /// Copies the used part of `o` into fresh memory for `capacity` >=
+  /// o.size() quads.
+  void copy_from(const QuadTable& o, Record* records, int* head, int capacity) {
     rec_ = records;
     head_ = head;
-    cap_ = o.cap_;
+    cap_ = capacity;
     n_ = o.n_;
     size_ = o.size_;
     open_ = o.open_;

@@ -4,8 +4,10 @@
 #include <gecode/minimodel.hh>
 
 #include "mesh/error.hpp"
+#include "propagators/bipartite.hpp"
 #include "propagators/edge_diagonal_disjoint.hpp"
 #include "propagators/face_match.hpp"
+#include "propagators/z2_homology.hpp"
 #include "symmetry/interior_precedence.hpp"
 
 using namespace Gecode;
@@ -15,14 +17,22 @@ namespace hexcp {
 std::vector<std::string> RuleSet::names() const {
   std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match"};
   if (front_bound) r.push_back("front-bound");
+  if (front_lookahead) r.push_back("front-lookahead");
   if (builtin_precedence) r.push_back("fresh-label-precedence");
   if (gecode_precede) r.push_back("gecode-precede");
+  if (bipartite) r.push_back("bipartite");
+  if (homology) r.push_back("z2-homology");
   return r;
 }
 
-RuleSet resolve_rules(const Problem&, const ModelOptions& opt) {
+RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   RuleSet r;
+  const bool balls = pb.boundary().bounds_balls();
+  auto on = [&](Switch s) { return s == Switch::On || (s == Switch::Auto && balls); };
+  r.bipartite = on(opt.bipartite);
+  r.homology = on(opt.homology);
   r.front_bound = opt.front_bound;
+  r.front_lookahead = opt.front_lookahead;
   r.builtin_precedence = opt.builtin_precedence;
   r.gecode_precede = opt.gecode_precede;
   const branch::FrontHeuristic* h =
@@ -47,12 +57,15 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   for (int k = 0; k < pb.slots(); ++k) distinct(*this, x.slice(8 * k, 1, 8), opt.distinct_level);
   prop::edge_diagonal_disjoint(*this, x, pb);
   prop::face_match(*this, x, pb);
+  if (rules.bipartite) prop::bipartite(*this, x, pb);
+  if (rules.homology) prop::z2_homology(*this, x, pb);
   if (rules.gecode_precede) sym::post_interior_precedence(*this, x, pb);
 
   branch::FrontBrancherOptions bo;
   bo.heuristic = branch::find_front_heuristic(rules.front);
   bo.builtin_precedence = rules.builtin_precedence;
   bo.front_bound = rules.front_bound;
+  bo.front_lookahead = rules.front_lookahead;
   bo.vertex_order = opt.vertex_order;
   bo.value_order = opt.value_order;
   bo.sink = &sink;

@@ -29,19 +29,30 @@ struct ModelOptions {
   branch::ValueOrder value_order = branch::ValueOrder::Increasing;
   /// Fail when the slots left cannot close the front (6 quads each).
   bool front_bound = true;
+  /// Fail when a front quad has a free vertex without candidates.
+  bool front_lookahead = true;
   /// Symmetry breaking of interior labels: built into the brancher, or
   /// Gecode's precede() over the slot variables (counts must agree).
   bool builtin_precedence = true;
   bool gecode_precede = false;
   /// Vertex distinctness within a hexahedron with Gecode's distinct().
   Gecode::IntPropLevel distinct_level = Gecode::IPL_VAL;
+  /// Topological rules (propagators/bipartite.hpp, z2_homology.hpp): Auto
+  /// posts them iff the boundary bounds balls (QuadMesh::bounds_balls()),
+  /// where both are sound; On forces them (sound only under the conditions
+  /// in their headers), Off drops them.
+  Switch bipartite = Switch::Auto;
+  Switch homology = Switch::Auto;
 };
 
 /// The rules actually posted for a problem and options (Auto resolved).
 struct RuleSet {
   bool front_bound = true;
+  bool front_lookahead = true;
   bool builtin_precedence = true;
   bool gecode_precede = false;
+  bool bipartite = false;
+  bool homology = false;
   std::string front;
   std::vector<std::string> names() const;  ///< for reports: every rule on
 };

@@ -4,20 +4,22 @@
 #include "mesh/pair_relations.hpp"
 #include "propagators/bit_ranges.hpp"
 
+#include "propagators/space_alloc.hpp"
+
 using namespace Gecode;
 
 namespace hexcp::prop {
 
 EdgeDiagonalDisjoint::EdgeDiagonalDisjoint(Home home, const IntVarArgs& x, const Problem& pb)
     : SlotPropagator(home, x, pb) {
-  rel_ = static_cast<Space&>(home).alloc<bits::Word>(PairRelations::size_words(pb));
+  rel_ = raw_alloc<bits::Word>(home, PairRelations::size_words(pb));
   PairRelations(rel_, pb.labels(), pb.words()).init(pb);
 }
 
 EdgeDiagonalDisjoint::EdgeDiagonalDisjoint(Space& home, EdgeDiagonalDisjoint& p)
     : SlotPropagator(home, p) {
   const std::size_t n = PairRelations::size_words(*pb_);
-  rel_ = home.alloc<bits::Word>(n);
+  rel_ = raw_alloc<bits::Word>(home, n);
   bits::copy(rel_, p.rel_, static_cast<int>(n));
 }
 

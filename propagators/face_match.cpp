@@ -3,20 +3,23 @@
 
 #include "mesh/hex_pattern.hpp"
 
+#include "propagators/space_alloc.hpp"
+
 using namespace Gecode;
 
 namespace hexcp::prop {
 
 QuadTable boundary_quad_table(Space& home, const Problem& pb, int slots) {
   const int cap = pb.num_boundary_quads() + 6 * slots;
-  QuadTable t(home.alloc<QuadTable::Record>(cap), home.alloc<int>(pb.labels()), cap, pb.labels());
+  QuadTable t(raw_alloc<QuadTable::Record>(home, cap), raw_alloc<int>(home, pb.labels()), cap, pb.labels());
   for (const Quad& q : pb.boundary().quads()) t.add(q);
   return t;
 }
 
-QuadTable copy_quad_table(Space& home, const QuadTable& t, int labels) {
+QuadTable copy_quad_table(Space& home, const QuadTable& t, int labels, int slots_left) {
+  const int cap = t.size() + 6 * slots_left;
   QuadTable c;
-  c.copy_from(t, home.alloc<QuadTable::Record>(t.capacity()), home.alloc<int>(labels));
+  c.copy_from(t, raw_alloc<QuadTable::Record>(home, cap), raw_alloc<int>(home, labels), cap);
   return c;
 }
 
@@ -34,10 +37,11 @@ bool add_hex_faces(QuadTable& t, const Hex& h) {
 }
 
 FaceMatch::FaceMatch(Home home, const IntVarArgs& x, const Problem& pb)
-    : SlotPropagator(home, x, pb), quads_(boundary_quad_table(home, pb, x.size() / 8)) {}
+    : SlotPropagator(home, x, pb, Int::PC_INT_DOM),
+      quads_(boundary_quad_table(home, pb, x.size() / 8)) {}
 
 FaceMatch::FaceMatch(Space& home, FaceMatch& p)
-    : SlotPropagator(home, p), quads_(copy_quad_table(home, p.quads_, p.pb_->labels())) {}
+    : SlotPropagator(home, p), quads_(copy_quad_table(home, p.quads_, p.pb_->labels(), p.slots_ - p.cur_)) {}
 
 ExecStatus FaceMatch::post(Home home, const IntVarArgs& x, const Problem& pb) {
   (void)new (home) FaceMatch(home, x, pb);
@@ -52,9 +56,10 @@ std::size_t FaceMatch::dispose(Space& home) {
 }
 
 ExecStatus FaceMatch::filter(Space& home, Int::IntView* v) {
-  bool assigned_one = false;
+  // Case B reads domains, so any change may change the result: run again.
+  bool changed = false;
   auto note = [&](ModEvent me) {
-    if (me == Int::ME_INT_VAL) assigned_one = true;
+    if (me != ME_GEN_NONE) changed = true;
     return !me_failed(me);
   };
   for (const auto& f : cube::faces) {
@@ -105,7 +110,7 @@ ExecStatus FaceMatch::filter(Space& home, Int::IntView* v) {
       }
     }
   }
-  return assigned_one ? ES_NOFIX : ES_FIX;
+  return changed ? ES_NOFIX : ES_FIX;
 }
 
 ExecStatus FaceMatch::commit_hex(Space&, const Hex& h) {

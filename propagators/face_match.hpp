@@ -51,8 +51,9 @@ void face_match(Gecode::Home home, const Gecode::IntVarArgs& x, const Problem& p
 /// with room for `slots` more hexahedra. Shared by FaceMatch and the front
 /// brancher.
 QuadTable boundary_quad_table(Gecode::Space& home, const Problem& pb, int slots);
-/// A copy of `t` in memory of `home`.
-QuadTable copy_quad_table(Gecode::Space& home, const QuadTable& t, int labels);
+/// A copy of `t` in memory of `home`, with room for `slots_left` more
+/// hexahedra.
+QuadTable copy_quad_table(Gecode::Space& home, const QuadTable& t, int labels, int slots_left);
 /// Folds hexahedron h into t: each face that is an open quad closes it,
 /// each other face is added wanting its reversed cycle. Returns false if a
 /// face's diagonal belongs to a closed quad (h is then not consistent with t).

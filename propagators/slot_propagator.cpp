@@ -1,16 +1,18 @@
 // hexcp — propagators: the common frame of the slot rules.
 #include "propagators/slot_propagator.hpp"
 
+#include "propagators/space_alloc.hpp"
+
 using namespace Gecode;
 
 namespace hexcp::prop {
 
-SlotPropagator::SlotPropagator(Home home, const IntVarArgs& x, const Problem& pb)
-    : Propagator(home), pb_(&pb), cur_(0), slots_(x.size() / 8) {
-  x_ = static_cast<Space&>(home).alloc<Int::IntView>(x.size());
+SlotPropagator::SlotPropagator(Home home, const IntVarArgs& x, const Problem& pb, PropCond pc)
+    : Propagator(home), pb_(&pb), cur_(0), slots_(x.size() / 8), pc_(pc) {
+  x_ = raw_alloc<Int::IntView>(home, x.size());
   for (int i = 0; i < x.size(); ++i) x_[i] = Int::IntView(x[i]);
   if (slots_ > 0) {
-    for (int i = 0; i < 8; ++i) x_[i].subscribe(home, *this, Int::PC_INT_VAL);
+    for (int i = 0; i < 8; ++i) x_[i].subscribe(home, *this, pc_);
     // Subscribing does not schedule: run once in case the slot is already
     // (partly) assigned.
     Int::IntView::schedule(home, *this, Int::ME_INT_VAL);
@@ -18,9 +20,9 @@ SlotPropagator::SlotPropagator(Home home, const IntVarArgs& x, const Problem& pb
 }
 
 SlotPropagator::SlotPropagator(Space& home, SlotPropagator& p)
-    : Propagator(home, p), pb_(p.pb_), cur_(p.cur_), slots_(p.slots_) {
+    : Propagator(home, p), pb_(p.pb_), cur_(p.cur_), slots_(p.slots_), pc_(p.pc_) {
   const int n = 8 * (slots_ - cur_);
-  x_ = home.alloc<Int::IntView>(n);
+  x_ = raw_alloc<Int::IntView>(home, n);
   for (int i = 0; i < n; ++i) x_[i].update(home, p.x_[i]);
 }
 
@@ -40,7 +42,7 @@ ExecStatus SlotPropagator::propagate(Space& home, const ModEventDelta&) {
     ++cur_;
     x_ += 8;
     if (cur_ < slots_)
-      for (int i = 0; i < 8; ++i) x_[i].subscribe(home, *this, Int::PC_INT_VAL);
+      for (int i = 0; i < 8; ++i) x_[i].subscribe(home, *this, pc_);
   }
   return home.ES_SUBSUMED(*this);
 }
@@ -55,7 +57,7 @@ void SlotPropagator::reschedule(Space& home) {
 
 std::size_t SlotPropagator::dispose(Space& home) {
   if (cur_ < slots_)
-    for (int i = 0; i < 8; ++i) x_[i].cancel(home, *this, Int::PC_INT_VAL);
+    for (int i = 0; i < 8; ++i) x_[i].cancel(home, *this, pc_);
   (void)Propagator::dispose(home);
   return sizeof(*this);
 }

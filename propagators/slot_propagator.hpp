@@ -23,12 +23,20 @@ class SlotPropagator : public Gecode::Propagator {
   Gecode::Int::IntView* x_;  ///< views of slots cur_.. slots_-1
   int cur_;                  ///< the slot under construction
   int slots_;
+  /// What wakes the rule: PC_INT_VAL (an assignment) for rules whose
+  /// filtering reads only assigned vertices, PC_INT_DOM for rules that read
+  /// domains. A rule must be at its fixpoint when it returns ES_FIX, so
+  /// that propagation reaches the same fixpoint whatever the order of
+  /// events (recomputation replays commits in one batch).
+  Gecode::PropCond pc_;
 
-  SlotPropagator(Gecode::Home home, const Gecode::IntVarArgs& x, const Problem& pb);
+  SlotPropagator(Gecode::Home home, const Gecode::IntVarArgs& x, const Problem& pb,
+                 Gecode::PropCond pc = Gecode::Int::PC_INT_VAL);
   SlotPropagator(Gecode::Space& home, SlotPropagator& p);
 
   /// Prunes the slot under construction (views v[0..7]). Returns ES_FAILED,
-  /// ES_NOFIX if it assigned a view (the frame calls it again) or ES_FIX.
+  /// ES_NOFIX if it changed a view in a way that can change its own result
+  /// (the frame calls it again), or ES_FIX.
   virtual Gecode::ExecStatus filter(Gecode::Space& home, Gecode::Int::IntView* v) = 0;
   /// The slot under construction is complete and consistent: hexahedron h
   /// joins the partial mesh. May fail (ES_FAILED), otherwise ES_OK.

@@ -1,0 +1,124 @@
+// hexcp — mesh core: topological invariants of complete meshes.
+#include "mesh/topology.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <map>
+#include <queue>
+#include <set>
+
+#include "mesh/hex_pattern.hpp"
+
+namespace hexcp {
+
+bool mesh_is_bipartite(const std::vector<Hex>& hexes, int num_vertices) {
+  if (num_vertices <= 0) return true;
+  std::vector<std::vector<int>> adj(num_vertices);
+  for (const Hex& h : hexes)
+    for (auto [a, b] : cube::edges) {
+      const int u = h[a], v = h[b];
+      if (u < 0 || v < 0 || u >= num_vertices || v >= num_vertices) continue;
+      adj[u].push_back(v);
+      adj[v].push_back(u);
+    }
+  std::vector<int> col(num_vertices, -1);
+  for (int s = 0; s < num_vertices; ++s) {
+    if (col[s] >= 0) continue;
+    col[s] = 0;
+    std::queue<int> todo;
+    todo.push(s);
+    while (!todo.empty()) {
+      const int v = todo.front();
+      todo.pop();
+      for (int w : adj[v]) {
+        if (col[w] < 0) {
+          col[w] = 1 - col[v];
+          todo.push(w);
+        } else if (col[w] == col[v]) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges,
+                long* cycle_rank) {
+  using Word = std::uint64_t;
+  // Distinct quads: a quad is its two diagonals (a 4-cycle is determined by
+  // them, up to rotation and direction).
+  std::set<std::array<int, 4>> seen;
+  std::vector<Quad> quads;
+  for (const Quad& q : input) {
+    std::array<int, 2> d1{std::min(q[0], q[2]), std::max(q[0], q[2])};
+    std::array<int, 2> d2{std::min(q[1], q[3]), std::max(q[1], q[3])};
+    if (d2 < d1) std::swap(d1, d2);
+    if (seen.insert({d1[0], d1[1], d2[0], d2[1]}).second) quads.push_back(q);
+  }
+  std::map<std::pair<int, int>, int> edge_id;
+  std::vector<std::array<int, 4>> quad_edges(quads.size());
+  for (size_t q = 0; q < quads.size(); ++q)
+    for (int i = 0; i < 4; ++i) {
+      const int a = quads[q][i], b = quads[q][(i + 1) & 3];
+      auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = edge_id.emplace(key, static_cast<int>(edge_id.size())).first;
+      quad_edges[q][i] = it->second;
+    }
+  const int ne = static_cast<int>(edge_id.size()), nq = static_cast<int>(quads.size());
+  const int we = (ne + 63) / 64, wq = (nq + 63) / 64;
+  // Each row: edge bits (we words), then the set of quads it sums (wq words).
+  const int w = we + wq;
+  std::vector<Word> rows;
+  std::vector<int> pivot_row(ne, -1);
+  std::vector<Word> v(w);
+  long rank_of_cycles = 0, odd = 0;
+  for (int q = 0; q < nq; ++q) {
+    std::fill(v.begin(), v.end(), 0);
+    for (int e : quad_edges[q]) v[e >> 6] ^= Word(1) << (e & 63);
+    v[we + (q >> 6)] |= Word(1) << (q & 63);
+    int pivot = -1;
+    for (int k = 0; k < we;) {
+      if (!v[k]) {
+        ++k;
+        continue;
+      }
+      const int e = 64 * k + std::countr_zero(v[k]);
+      const int r = pivot_row[e];
+      if (r < 0) {
+        pivot = e;
+        break;
+      }
+      for (int i = 0; i < w; ++i) v[i] ^= rows[static_cast<size_t>(r) * w + i];
+    }
+    if (pivot >= 0) {
+      pivot_row[pivot] = static_cast<int>(rows.size() / w);
+      rows.insert(rows.end(), v.begin(), v.end());
+      continue;
+    }
+    // The quads summed form a 2-cycle.
+    ++rank_of_cycles;
+    long count = 0;
+    for (int i = 0; i < wq; ++i) count += std::popcount(v[we + i]);
+    if (count % 2 == 1 && !odd) odd = count;
+  }
+  if (num_quads) *num_quads = nq;
+  if (num_edges) *num_edges = ne;
+  if (cycle_rank) *cycle_rank = rank_of_cycles;
+  return odd;
+}
+
+TopologyReport check_topology(const std::vector<Quad>& boundary_quads,
+                              const std::vector<Hex>& hexes, int num_vertices) {
+  TopologyReport r;
+  r.bipartite = mesh_is_bipartite(hexes, num_vertices);
+  std::vector<Quad> quads = boundary_quads;
+  for (const Hex& h : hexes)
+    for (const auto& f : cube::faces) quads.push_back({h[f[0]], h[f[1]], h[f[2]], h[f[3]]});
+  r.odd_cycle_quads = odd_2cycle(quads, &r.quads, &r.edges, &r.cycle_rank);
+  r.even_2cycles = r.odd_cycle_quads == 0;
+  return r;
+}
+
+}  // namespace hexcp

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Builds hexcp (Release, in build/) and runs the main job.
+#
+#   scripts/run-main.sh
+#
+# Installs the missing Debian packages first when run as root (see
+# scripts/deps.sh); otherwise prints the apt-get line to run and stops.
+# HEXCP_BUILD_DIR overrides the build folder.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${HEXCP_BUILD_DIR:-$root/build}"
+data="$root/examples/data"
+
+# ---------------------------------------------------------------- the job
+# The one place that lists what the main job runs; each line goes through
+# `run`, which echoes the command and stops the script if it fails.
+main_job() {
+  echo "== the bundled boundaries"
+  for f in "$data"/*.mesh; do
+    run "$hexcp" info "$f"
+  done
+
+  echo "== exhaustive search: small meshes that exist"
+  run "$hexcp" search "$data/cube.mesh" --max-hexes 1 --max-interior-vertices 0
+  run "$hexcp" search "$data/block_2x1x1.mesh" --max-hexes 2 --max-interior-vertices 0
+
+  echo "== exhaustive search: no mesh at these levels"
+  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 7 --progress 0
+  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 16 --progress 0
+}
+# ------------------------------------------------------------------------
+
+run() {
+  echo "\$ hexcp ${*:2}" | sed "s|$root/||g"
+  "$@"
+  echo
+}
+
+source "$root/scripts/deps.sh"
+hexcp_ensure_deps
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$(nproc)"
+hexcp="$build/hexcp"
+
+start=$SECONDS
+main_job
+echo "main job done in $((SECONDS - start)) s"

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Builds hexcp and runs the whole test suite twice:
+#   1. Release build in build/, ctest;
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build (RelWithDebInfo)
+#      in build-asan/, ctest.
+#
+#   scripts/run-tests.sh            both
+#   scripts/run-tests.sh release    the Release build only
+#   scripts/run-tests.sh asan       the sanitizer build only
+#
+# Installs the missing Debian packages first when run as root (see
+# scripts/deps.sh); otherwise prints the apt-get line to run and stops.
+# HEXCP_BUILD_DIR and HEXCP_ASAN_BUILD_DIR override the build folders.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${HEXCP_BUILD_DIR:-$root/build}"
+asan_build="${HEXCP_ASAN_BUILD_DIR:-$root/build-asan}"
+jobs="$(nproc)"
+
+what="${1:-all}"
+case "$what" in
+  all | release | asan) ;;
+  *)
+    echo "usage: scripts/run-tests.sh [all|release|asan]" >&2
+    exit 2
+    ;;
+esac
+
+source "$root/scripts/deps.sh"
+# python3 reads the JSON output in tests/cli/*.sh.
+hexcp_ensure_deps python3
+
+start=$SECONDS
+
+if [[ "$what" != asan ]]; then
+  echo "== Release build and tests ($build)"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$build" -j "$jobs"
+  ctest --test-dir "$build" --output-on-failure --no-tests=error -j 2
+fi
+
+if [[ "$what" != release ]]; then
+  echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests ($asan_build)"
+  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake --build "$asan_build" -j "$jobs"
+  # Leak checking is on: Gecode frees what hexcp's spaces allocate, and the
+  # suite passes with it. Any UB report aborts (the build also sets
+  # -fno-sanitize-recover=undefined) and prints a stack trace.
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" \
+    UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+    ctest --test-dir "$asan_build" --output-on-failure --no-tests=error -j 2
+fi
+
+echo "all tests passed ($what) in $((SECONDS - start)) s"

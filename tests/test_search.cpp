@@ -1,0 +1,179 @@
+// hexcp tests: the Gecode model enumerates every mesh exactly once.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "search_util.hpp"
+
+using namespace hexcp;
+using namespace hexcp::test;
+
+namespace {
+
+Problem problem(const std::string& name, int h, int v) { return Problem(boundary(name), Limits{h, v}); }
+
+void require_all_valid(const Problem& pb, const Found& f) {
+  for (size_t i = 0; i < f.meshes.size(); ++i) {
+    auto r = check_hex_mesh(pb.boundary(), f.meshes[i], pb.nb() + f.interior[i]);
+    INFO("solution " << i + 1 << ": " << (r.failures.empty() ? "" : r.failures[0]));
+    REQUIRE(r.valid);
+    REQUIRE_FALSE(r.mirrored);
+    CHECK(r.interior_vertices == f.interior[i]);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("search: the cube with one hexahedron and no interior vertex is the cube") {
+  const Problem pb = problem("cube.mesh", 1, 0);
+  Found f = search(pb);
+  CHECK(f.stats.complete);
+  REQUIRE(f.stats.solutions == 1);
+  REQUIRE(f.meshes.size() == 1);
+  require_all_valid(pb, f);
+  CHECK(canonical(f.meshes[0], pb.nb()) == Canon{{0, 1, 2, 3, 4, 5, 6, 7}});
+}
+
+TEST_CASE("search: the 2x1x1 block with 2 hexahedra and no interior vertex has one mesh") {
+  const Problem pb = problem("block_2x1x1.mesh", 2, 0);
+  Found f = search(pb);
+  CHECK(f.stats.complete);
+  CHECK(f.stats.solutions == 1);
+  require_all_valid(pb, f);
+}
+
+TEST_CASE("search: each bundled block's own grid is found") {
+  struct Case {
+    const char* name;
+    int hexes, interior;
+  };
+  for (Case c : {Case{"cube.mesh", 1, 0}, Case{"block_2x1x1.mesh", 2, 0},
+                 Case{"block_3x1x1.mesh", 3, 0}, Case{"block_2x2x1.mesh", 4, 0},
+                 Case{"block_2x2x2.mesh", 8, 1}}) {
+    CAPTURE(c.name);
+    const Problem pb = problem(c.name, c.hexes, c.interior);
+    MeshData grid = read_mesh(std::string(HEXCP_SOURCE_DIR) + "/examples/data/grids/" + c.name);
+    Found f = search(pb);
+    CHECK(f.stats.complete);
+    require_all_valid(pb, f);
+    auto found = canonical_set(f, pb.nb());
+    CHECK(found.count(canonical(grid.hexes, pb.nb())) == 1);
+  }
+}
+
+TEST_CASE("search: every solution written is a valid mesh (instances with many solutions)") {
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 6},
+                            std::tuple{"block_2x1x1.mesh", 8, 12}, std::tuple{"cube.mesh", 8, 8}}) {
+    CAPTURE(name);
+    const Problem pb = problem(name, h, v);
+    Found f = search(pb);
+    CHECK(f.stats.complete);
+    CHECK(f.stats.solutions == f.meshes.size());
+    require_all_valid(pb, f);
+    // Exactly once: no two solutions are the same mesh up to relabelling.
+    CHECK(canonical_set(f, pb.nb()).size() == f.meshes.size());
+  }
+}
+
+TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, precedence forms") {
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 8},
+                            std::tuple{"pyramid.mesh", 200, 5}}) {
+    CAPTURE(name);
+    const Problem pb = problem(name, h, v);
+    Found ref = search(pb);
+    REQUIRE(ref.stats.complete);
+    auto ref_set = canonical_set(ref, pb.nb());
+    {
+      Found f = search(pb, {}, 2);
+      CHECK(f.stats.complete);
+      CHECK(f.stats.solutions == ref.stats.solutions);
+      CHECK(canonical_set(f, pb.nb()) == ref_set);
+    }
+    ModelOptions mo;
+    mo.vertex_order = branch::VertexOrder::InOrder;
+    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    mo = {};
+    mo.value_order = branch::ValueOrder::Decreasing;
+    CHECK(search(pb, mo, 2, false).stats.solutions == ref.stats.solutions);
+    mo = {};
+    mo.builtin_precedence = false;
+    mo.gecode_precede = true;
+    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    mo.vertex_order = branch::VertexOrder::InOrder;
+    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    mo = {};
+    mo.front_lookahead = false;
+    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+  }
+}
+
+TEST_CASE("search: without symmetry breaking each mesh appears once per labelling") {
+  // A mesh with k interior vertices has V!/(V-k)! labellings among V labels.
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 8, 4}, std::tuple{"block_2x1x1.mesh", 8, 6},
+                            std::tuple{"block_2x1x1.mesh", 6, 4}}) {
+    CAPTURE(name);
+    const Problem pb = problem(name, h, v);
+    Found ref = search(pb);
+    REQUIRE(ref.stats.complete);
+    std::uint64_t expected = 0;
+    for (int k : ref.interior) {
+      std::uint64_t l = 1;
+      for (int i = 0; i < k; ++i) l *= static_cast<std::uint64_t>(v - i);
+      expected += l;
+    }
+    ModelOptions mo;
+    mo.builtin_precedence = false;
+    Found all = search(pb, mo, 2);
+    CHECK(all.stats.complete);
+    CHECK(all.stats.solutions == expected);
+    CHECK(canonical_set(all, pb.nb()) == canonical_set(ref, pb.nb()));
+  }
+}
+
+TEST_CASE("search: every front heuristic finds the same meshes") {
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 7, 6}, std::tuple{"block_2x1x1.mesh", 8, 12},
+                            std::tuple{"cube.mesh", 7, 8}, std::tuple{"block_3x1x1.mesh", 12, 4}}) {
+    CAPTURE(name);
+    const Problem pb = problem(name, h, v);
+    std::set<Canon> ref;
+    bool first = true;
+    for (auto* heur : branch::front_heuristics()) {
+      CAPTURE(heur->name());
+      ModelOptions mo;
+      mo.front = heur->name();
+      Found f = search(pb, mo, 2);
+      CHECK(f.stats.complete);
+      auto s = canonical_set(f, pb.nb());
+      CHECK(s.size() == f.meshes.size());
+      if (first) ref = s;
+      else CHECK(s == ref);
+      first = false;
+    }
+    CHECK(!ref.empty());
+  }
+}
+
+TEST_CASE("search: a boundary with an odd number of quads has no mesh, at once") {
+  // The cube with one face (a b c d) split into (a b c x) and (a x c d)
+  // around a new vertex x of degree 2: a closed 2-manifold with 7 quads.
+  MeshData s = read_mesh(data("cube.mesh"));
+  const Quad q = s.quads[0];
+  Vec3 centre{};
+  for (int v : q) {
+    centre.x += s.points[v].x / 4;
+    centre.y += s.points[v].y / 4;
+    centre.z += s.points[v].z / 4;
+  }
+  s.points.push_back(centre);
+  const int x = static_cast<int>(s.points.size()) - 1;
+  s.quads[0] = {q[0], q[1], q[2], x};
+  s.quads.push_back({q[0], x, q[2], q[3]});
+  QuadMesh m = QuadMesh::from_data(s);
+  REQUIRE(m.num_quads() == 7);
+  const Problem pb(m, Limits{50, 10});
+  REQUIRE_FALSE(pb.obstructions().empty());
+  Found f = search(pb);
+  CHECK(f.stats.complete);
+  CHECK(f.stats.solutions == 0);
+  CHECK(f.stats.nodes <= 1);
+}
