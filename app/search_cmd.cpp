@@ -132,6 +132,18 @@ int cmd_search(const std::vector<std::string>& args) {
     std::cerr << "hexcp search: " << e.what() << "\n";
     return exit_usage;
   }
+  // Forced topological rules where they are unsound (see hexcp info).
+  if (mo.bipartite == Switch::On && !pb->boundary().bipartite())
+    std::cerr << "hexcp search: warning: --bipartite on a boundary that is not bipartite: no mesh "
+                 "can pass it\n";
+  if (mo.homology == Switch::On)
+    for (const auto& c : pb->boundary().components())
+      if (c.nesting != 0) {
+        std::cerr << "hexcp search: warning: --homology with a boundary component "
+                  << (c.nesting > 0 ? "inside another" : "that may lie inside another")
+                  << ": unsound when H2(domain; Z2) != 0 (see hexcp info)\n";
+        break;
+      }
   for (auto& o : pb->obstructions())
     std::cerr << "hexcp search: " << file << ": no mesh exists: " << o << "\n";
   if (!out_dir.empty()) {

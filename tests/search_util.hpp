@@ -16,6 +16,14 @@
 
 namespace hexcp::test {
 
+/// The sanitizer build checks memory safety on a lighter workload: the
+/// heaviest instances of a test run only in the Release build.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool sanitized = true;
+#else
+inline constexpr bool sanitized = false;
+#endif
+
 inline std::string data(const std::string& name) {
   return std::string(HEXCP_SOURCE_DIR) + "/examples/data/" + name;
 }

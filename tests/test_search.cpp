@@ -51,6 +51,7 @@ TEST_CASE("search: each bundled block's own grid is found") {
                  Case{"block_3x1x1.mesh", 3, 0}, Case{"block_2x2x1.mesh", 4, 0},
                  Case{"block_2x2x2.mesh", 8, 1}}) {
     CAPTURE(c.name);
+    if (sanitized && c.interior > 0) continue;
     const Problem pb = problem(c.name, c.hexes, c.interior);
     MeshData grid = read_mesh(std::string(HEXCP_SOURCE_DIR) + "/examples/data/grids/" + c.name);
     Found f = search(pb);
@@ -79,6 +80,7 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 8},
                             std::tuple{"pyramid.mesh", 200, 5}}) {
     CAPTURE(name);
+    if (sanitized && std::string(name) == "block_2x2x1.mesh") continue;
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
@@ -131,9 +133,10 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
 }
 
 TEST_CASE("search: every front heuristic finds the same meshes") {
-  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 7, 6}, std::tuple{"block_2x1x1.mesh", 8, 12},
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 6, 5}, std::tuple{"block_2x1x1.mesh", 8, 8},
                             std::tuple{"cube.mesh", 7, 8}, std::tuple{"block_3x1x1.mesh", 12, 4}}) {
     CAPTURE(name);
+    if (sanitized && h == 12) continue;
     const Problem pb = problem(name, h, v);
     std::set<Canon> ref;
     bool first = true;

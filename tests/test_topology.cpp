@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -103,6 +104,86 @@ ModelOptions rules(Switch bip, Switch hom) {
   mo.bipartite = bip;
   mo.homology = hom;
   return mo;
+}
+
+/// A mesh up to relabelling of its interior vertices, each hexahedron as
+/// its sorted edges (pairs a * n + b, a < b), the hexahedra sorted. The
+/// interior vertices are first told apart by colour refinement from the
+/// boundary labels (an isomorphism invariant), then only the labellings
+/// consistent with the refined classes are tried: fast where
+/// test::canonical tries all V! of them.
+using Canon = std::vector<std::vector<long>>;
+
+Canon canon(const std::vector<Hex>& hexes, int nb) {
+  int n = nb;
+  for (const Hex& h : hexes)
+    for (int v : h) n = std::max(n, v + 1);
+  std::vector<long> colour(n);
+  for (int v = 0; v < n; ++v) colour[v] = v < nb ? v : -1;
+  std::vector<std::vector<std::pair<int, int>>> around(n);  // (hex, position)
+  for (size_t k = 0; k < hexes.size(); ++k)
+    for (int i = 0; i < 8; ++i) around[hexes[k][i]].push_back({static_cast<int>(k), i});
+  for (int classes = -1;;) {
+    std::map<std::vector<std::vector<long>>, long> ids;
+    std::vector<std::vector<std::vector<long>>> sig(n);
+    for (int v = nb; v < n; ++v) {
+      for (auto [k, i] : around[v]) {
+        std::vector<long> s;
+        for (int j = 0; j < 8; ++j)
+          if (j != i) s.push_back(colour[hexes[k][j]] * 4 + static_cast<int>(cube::kind[i][j]));
+        std::sort(s.begin(), s.end());
+        sig[v].push_back(s);
+      }
+      std::sort(sig[v].begin(), sig[v].end());
+      sig[v].push_back({colour[v]});
+      ids.emplace(sig[v], 0);
+    }
+    long next = nb;
+    for (auto& [k, id] : ids) id = next++;
+    for (int v = nb; v < n; ++v) colour[v] = ids[sig[v]];
+    if (static_cast<int>(ids.size()) == classes) break;
+    classes = static_cast<int>(ids.size());
+  }
+  // Interior vertices by class; every order within each class.
+  std::vector<int> order;
+  for (int v = nb; v < n; ++v) order.push_back(v);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return colour[a] != colour[b] ? colour[a] < colour[b] : a < b;
+  });
+  std::vector<std::pair<int, int>> runs;  // [begin, end) of each class in order
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j < order.size() && colour[order[j]] == colour[order[i]]) ++j;
+    runs.push_back({static_cast<int>(i), static_cast<int>(j)});
+    i = j;
+  }
+  Canon best;
+  bool first = true;
+  for (;;) {
+    std::vector<int> to(n);
+    for (int v = 0; v < nb; ++v) to[v] = v;
+    for (size_t i = 0; i < order.size(); ++i) to[order[i]] = nb + static_cast<int>(i);
+    Canon c;
+    for (const Hex& h : hexes) {
+      std::vector<long> e;
+      for (auto [a, b] : cube::edges) {
+        const int u = std::min(to[h[a]], to[h[b]]), w = std::max(to[h[a]], to[h[b]]);
+        e.push_back(static_cast<long>(u) * n + w);
+      }
+      std::sort(e.begin(), e.end());
+      c.push_back(e);
+    }
+    std::sort(c.begin(), c.end());
+    if (first || c < best) best = c;
+    first = false;
+    // Next combination of permutations within the classes (odometer).
+    size_t r = 0;
+    for (; r < runs.size(); ++r)
+      if (std::next_permutation(order.begin() + runs[r].first, order.begin() + runs[r].second))
+        break;
+    if (r == runs.size()) break;
+  }
+  return best;
 }
 
 }  // namespace
@@ -359,7 +440,7 @@ struct Instance {
 };
 
 struct Outcome {
-  std::set<test::Canon> all, bipartite, even, both;
+  std::set<Canon> all, bipartite, even, both;
   std::uint64_t count = 0;
 };
 
@@ -379,7 +460,7 @@ Outcome run(const Problem& pb, Switch bip, Switch hom) {
     const TopologyReport t = check_topology(pb.boundary().quads(), hexes, n);
     if (bip == Switch::On) CHECK(t.bipartite);
     if (hom == Switch::On) CHECK(t.even_2cycles);
-    const test::Canon c = test::canonical(hexes, pb.nb());
+    const Canon c = canon(hexes, pb.nb());
     o.all.insert(c);
     if (t.bipartite) o.bipartite.insert(c);
     if (t.even_2cycles) o.even.insert(c);
@@ -389,7 +470,7 @@ Outcome run(const Problem& pb, Switch bip, Switch hom) {
   return o;
 }
 
-bool subset(const std::set<test::Canon>& a, const std::set<test::Canon>& b) {
+bool subset(const std::set<Canon>& a, const std::set<Canon>& b) {
   return std::includes(b.begin(), b.end(), a.begin(), a.end());
 }
 
@@ -457,7 +538,10 @@ TEST_CASE("topology rules: counts agree for 1 and 2 threads") {
       REQUIRE(one.stats.complete);
       REQUIRE(two.stats.complete);
       CHECK(one.stats.solutions == two.stats.solutions);
-      CHECK(test::canonical_set(one, pb.nb()) == test::canonical_set(two, pb.nb()));
+      std::set<Canon> a, b2;
+      for (const auto& h : one.meshes) a.insert(canon(h, pb.nb()));
+      for (const auto& h : two.meshes) b2.insert(canon(h, pb.nb()));
+      CHECK(a == b2);
     }
   }
 }
