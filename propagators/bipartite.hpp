@@ -12,11 +12,13 @@
 // the start, one per unused interior label), with the labels of each
 // colour as a row of bits. An interior vertex joins a class on its first
 // use. As soon as a vertex of the hexahedron under construction is fixed,
-// labels of its class whose colour is not the one each other position
-// needs (relative to it, by cube::colour) are removed from that
-// position's candidates; when the hexahedron is complete its
-// 8 vertices are folded in: their classes merge (a swap if needed), and a
-// colour conflict fails.
+// the labels of its class whose colour is not the one another position
+// needs (relative to it, by cube::colour) are removed from that position's
+// candidates, and two fixed vertices of one class with the wrong relative
+// colour fail; when the hexahedron is complete its 8 vertices are folded
+// in: their classes merge (with a swap if needed). Reads assigned vertices
+// only (woken by PC_INT_VAL), so its result does not depend on the order
+// of events.
 //
 // Soundness. Sound for balls (Eppstein) and unions of disjoint balls. More
 // generally it is sound whenever the boundary is bipartite and every cycle
@@ -28,9 +30,11 @@
 // Alexander duality), as long as the boundary is bipartite. With a
 // non-bipartite boundary no mesh is bipartite, while meshes may exist
 // (Erickson 2014 only requires the null-homologous cycles of the boundary
-// to be even): the rule is then unsound, and posting it fails at once. The
-// model posts it by default only on boundaries of balls
-// (QuadMesh::bounds_balls()); elsewhere only on request.
+// to be even): the rule is then unsound, and posting it fails at once.
+// Whatever the domain, it also rejects combinatorial meshes of other
+// 3-manifolds with the same boundary, which is wanted. The model posts it
+// by default only on boundaries of balls (QuadMesh::bounds_balls());
+// elsewhere only on request (`hexcp info` says when it is sound).
 //
 // State (space memory, copied with the space): class and colour of each of
 // the n labels, and two rows of ceil(n/64) words per class. Cost per

@@ -23,7 +23,9 @@
 // hexahedron under construction has its 4 vertices fixed and is a new quad
 // (its vertices are not those of an existing quad), the fixed new faces of
 // that hexahedron are reduced together, tentatively (nothing is
-// committed), and an odd 2-cycle among them fails the node.
+// committed), and an odd 2-cycle among them fails the node (sound: those
+// faces will be quads of every completion). The rule never prunes a
+// domain; it reads assigned vertices only (woken by PC_INT_VAL).
 //
 // Soundness: needs H2(domain; Z2) = 0, so that every 2-cycle bounds: balls,
 // handlebodies, and in fact every domain embedded in R^3 none of whose
