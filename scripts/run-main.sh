@@ -26,8 +26,8 @@ main_job() {
   run "$hexcp" search "$data/block_2x1x1.mesh" --max-hexes 2 --max-interior-vertices 0
 
   echo "== exhaustive search: no mesh at these levels"
-  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 7 --progress 0
-  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 16 --progress 0
+  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 9 --progress 0
+  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 18 --progress 0
 }
 # ------------------------------------------------------------------------
 

@@ -7,6 +7,8 @@
 #   scripts/run-tests.sh            both
 #   scripts/run-tests.sh release    the Release build only
 #   scripts/run-tests.sh asan       the sanitizer build only
+#   scripts/run-tests.sh all|release|asan CTEST_ARGS...
+#                                   passes the rest to ctest, e.g. -R cli
 #
 # Installs the missing Debian packages first when run as root (see
 # scripts/deps.sh); otherwise prints the apt-get line to run and stops.
@@ -22,10 +24,11 @@ what="${1:-all}"
 case "$what" in
   all | release | asan) ;;
   *)
-    echo "usage: scripts/run-tests.sh [all|release|asan]" >&2
+    echo "usage: scripts/run-tests.sh [all|release|asan [CTEST_ARGS...]]" >&2
     exit 2
     ;;
 esac
+shift $(($# > 0 ? 1 : 0))
 
 source "$root/scripts/deps.sh"
 # python3 reads the JSON output in tests/cli/*.sh.
@@ -37,7 +40,7 @@ if [[ "$what" != asan ]]; then
   echo "== Release build and tests ($build)"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$build" -j "$jobs"
-  ctest --test-dir "$build" --output-on-failure --no-tests=error -j 2
+  ctest --test-dir "$build" --output-on-failure --no-tests=error -j 2 "$@"
 fi
 
 if [[ "$what" != release ]]; then
@@ -49,7 +52,7 @@ if [[ "$what" != release ]]; then
   # -fno-sanitize-recover=undefined) and prints a stack trace.
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir "$asan_build" --output-on-failure --no-tests=error -j 2
+    ctest --test-dir "$asan_build" --output-on-failure --no-tests=error -j 2 "$@"
 fi
 
 echo "all tests passed ($what) in $((SECONDS - start)) s"
