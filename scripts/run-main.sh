@@ -9,8 +9,8 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${HEXCP_BUILD_DIR:-$root/build}"
-data="$root/examples/data"
+build="$(realpath -m "${HEXCP_BUILD_DIR:-$root/build}")"
+data=examples/data # relative to $root, where the job runs
 
 # ---------------------------------------------------------------- the job
 # The one place that lists what the main job runs; each line goes through
@@ -32,7 +32,7 @@ main_job() {
 # ------------------------------------------------------------------------
 
 run() {
-  echo "\$ hexcp ${*:2}" | sed "s|$root/||g"
+  echo "\$ hexcp ${*:2}"
   "$@"
   echo
 }
@@ -45,5 +45,6 @@ cmake --build "$build" -j "$(nproc)"
 hexcp="$build/hexcp"
 
 start=$SECONDS
+cd "$root"
 main_job
 echo "main job done in $((SECONDS - start)) s"

@@ -16,8 +16,8 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${HEXCP_BUILD_DIR:-$root/build}"
-asan_build="${HEXCP_ASAN_BUILD_DIR:-$root/build-asan}"
+build="$(realpath -m "${HEXCP_BUILD_DIR:-$root/build}")"
+asan_build="$(realpath -m "${HEXCP_ASAN_BUILD_DIR:-$root/build-asan}")"
 jobs="$(nproc)"
 
 what="${1:-all}"
