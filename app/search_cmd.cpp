@@ -53,6 +53,11 @@ int cmd_search(const std::vector<std::string>& args) {
       "at most this many interior vertices")(
       "threads,t", po::value(&threads)->default_value(1),
       "search threads (Gecode's parallel DFS); 0 = all cores")(
+      "parallel", po::value<std::string>()->default_value("split"),
+      "with several threads: split (breadth-first split into subproblems, each solved by a "
+      "sequential DFS; thesis 4.1.3) or gecode (Gecode's work-stealing parallel DFS, which has "
+      "been seen to lose solutions on this model: not for proofs)")(
+      "split", po::value<unsigned>()->default_value(64), "split: at least K subproblems per thread")(
       "limit,n", po::value(&limit)->default_value(0), "stop after N solutions (0 = all)")(
       "output,o", po::value(&out_dir), "write DIR/solution-000001.mesh, ...")(
       "vtk", "also write each solution as .vtk")(
@@ -158,6 +163,14 @@ int cmd_search(const std::vector<std::string>& args) {
 
   SearchOptions so;
   so.threads = threads;
+  const std::string parallel = vm["parallel"].as<std::string>();
+  if (parallel == "split") so.parallel = ParallelMode::Split;
+  else if (parallel == "gecode") so.parallel = ParallelMode::GecodeStealing;
+  else {
+    std::cerr << "hexcp search: --parallel must be split or gecode\n";
+    return exit_usage;
+  }
+  so.split = vm["split"].as<unsigned>();
   so.limit = limit;
   so.time_limit_s = time_limit;
   so.copy_distance = vm["copy-distance"].as<unsigned>();

@@ -76,8 +76,9 @@ ExecStatus Bipartite::filter(Space& home, Int::IntView* v) {
   }
   if (k == 0) return ES_FIX;
   const int n = pb_->labels(), w = pb_->words();
-  Region r;
-  bits::Word* forb = r.alloc<bits::Word>(w);
+  // A stack row, not a Region: a Region takes a lock on Gecode's global
+  // pool, which serialises parallel workers.
+  bits::Word forb[bits::words_for(Problem::max_labels)];
   bool assigned_one = false;
   for (int j = 0; j < 8; ++j) {
     if (v[j].assigned()) continue;  // checked above

@@ -40,8 +40,9 @@ std::size_t EdgeDiagonalDisjoint::dispose(Space& home) {
 ExecStatus EdgeDiagonalDisjoint::filter(Space& home, Int::IntView* v) {
   const int n = pb_->labels(), w = pb_->words();
   const PairRelations rel(rel_, n, w);
-  Region r;
-  bits::Word* forb = r.alloc<bits::Word>(w);
+  // A stack row, not a Region: a Region takes a lock on Gecode's global
+  // pool, which serialises parallel workers.
+  bits::Word forb[bits::words_for(Problem::max_labels)];
   bool assigned_one = false;
   for (int j = 0; j < 8; ++j) {
     bits::clear(forb, w);

@@ -53,6 +53,7 @@ Z2Homology::Z2Homology(Home home, const IntVarArgs& x, const Problem& pb)
   rcap_ = std::min(ecap_, pb.num_boundary_quads() + 6 * slots_);
   rows_ = raw_alloc<bits::Word>(home, static_cast<std::size_t>(rcap_) * ew_);
   par_ = raw_alloc<unsigned char>(home, rcap_);
+  scratch_ = raw_alloc<bits::Word>(home, 7 * static_cast<std::size_t>(ew_));
   for (const auto& e : pb.boundary().edges()) add_edge(e[0], e[1]);
 }
 
@@ -72,6 +73,7 @@ Z2Homology::Z2Homology(Space& home, Z2Homology& p)
   rcap_ = std::min(ecap_, rank_ + 6 * (slots_ - cur_));
   rows_ = raw_alloc<bits::Word>(home, static_cast<std::size_t>(rcap_) * ew_);
   bits::copy(rows_, p.rows_, rank_ * ew_);
+  scratch_ = raw_alloc<bits::Word>(home, 7 * static_cast<std::size_t>(ew_));
   par_ = raw_alloc<unsigned char>(home, rcap_);
   std::copy(p.par_, p.par_ + rank_, par_);
 }
@@ -125,8 +127,7 @@ bool Z2Homology::is_quad(int a, int b, int c, int d) const {
 }
 
 bool Z2Homology::add_quad(const Quad& q) {
-  Region r;
-  bits::Word* v = r.alloc<bits::Word>(ew_);
+  bits::Word* v = scratch_;
   bits::clear(v, ew_);
   for (int i = 0; i < 4; ++i) {
     const int a = q[i], b = q[(i + 1) & 3];
@@ -162,12 +163,11 @@ ExecStatus Z2Homology::filter(Space&, Int::IntView* v) {
   // Tentative rows and edges for the fixed new faces (at most 6 and 12:
   // ids from ne_ on, within ecap_ since each slot adds at most 12 edges and
   // there are at most n(n-1)/2).
-  Region r;
-  bits::Word* trows = r.alloc<bits::Word>(6 * ew_);
+  bits::Word* trows = scratch_;
   int tpiv[6], tk = 0;
   unsigned char tpar[6];
   int tpair[12][2], nt = 0;
-  bits::Word* vec = r.alloc<bits::Word>(ew_);
+  bits::Word* vec = scratch_ + 6 * static_cast<std::size_t>(ew_);
   for (int f = 0; f < 6; ++f) {
     if (!(mask & (1 << f))) continue;
     const auto& c = cube::faces[f];

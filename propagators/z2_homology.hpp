@@ -64,6 +64,9 @@ class Z2Homology : public SlotPropagator {
   bits::Word* rows_;    ///< rcap_ rows of ew_ words
   unsigned char* par_;  ///< parity of the quads summed by each row
   int* piv_;            ///< per edge id < ne_: the row with that pivot, or -1
+  /// Work space for reductions (7 rows; not copied): a Region would take
+  /// a lock on Gecode's global pool at every call.
+  bits::Word* scratch_;
   int checked_;         ///< faces of the slot under construction checked so far (bits)
 
   Z2Homology(Gecode::Home home, const Gecode::IntVarArgs& x, const Problem& pb);

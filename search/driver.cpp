@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <thread>
 
@@ -53,49 +54,145 @@ class DriverStop : public Gecode::Search::Stop {
   DriverStop(const SearchOptions& o, const Collector& c) : opt_(o), col_(c), start_(Clock::now()) {}
 
   bool stop(const Gecode::Search::Statistics& s, const Gecode::Search::Options&) override {
+    const int slot = this->slot();
+    w_[slot].nodes.store(s.node, std::memory_order_relaxed);
+    w_[slot].fails.store(s.fail, std::memory_order_relaxed);
+    if (col_.wants_stop()) return true;
+    if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) {
+      interrupted_.store(true);
+      return true;
+    }
+    if (opt_.time_limit_s > 0 && (++w_[slot].calls & 1023) == 0 &&
+        std::chrono::duration<double>(Clock::now() - start_).count() > opt_.time_limit_s)
+      return true;
+    return false;
+  }
+  /// A sequential engine on this thread has finished: keep its counts.
+  void retire(const Gecode::Search::Statistics& s) {
+    done_nodes_.fetch_add(s.node, std::memory_order_relaxed);
+    done_fails_.fetch_add(s.fail, std::memory_order_relaxed);
+    w_[slot()].nodes.store(0, std::memory_order_relaxed);
+    w_[slot()].fails.store(0, std::memory_order_relaxed);
+  }
+  std::uint64_t nodes() const {
+    std::uint64_t n = done_nodes_.load(std::memory_order_relaxed);
+    for (auto& x : w_) n += x.nodes.load(std::memory_order_relaxed);
+    return n;
+  }
+  std::uint64_t fails() const {
+    std::uint64_t n = done_fails_.load(std::memory_order_relaxed);
+    for (auto& x : w_) n += x.fails.load(std::memory_order_relaxed);
+    return n;
+  }
+  bool interrupted() const { return interrupted_.load(); }
+
+ private:
+  /// This thread's counter slot.
+  int slot() {
     thread_local int slot = -1;
     thread_local const DriverStop* owner = nullptr;
     if (owner != this) {
       owner = this;
       slot = next_slot_.fetch_add(1) % max_workers;
     }
-    nodes_[slot].store(s.node, std::memory_order_relaxed);
-    fails_[slot].store(s.fail, std::memory_order_relaxed);
-    if (col_.wants_stop()) return true;
-    if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) {
-      interrupted_.store(true);
-      return true;
-    }
-    if (opt_.time_limit_s > 0 && (++calls_[slot].v & 1023) == 0 &&
-        std::chrono::duration<double>(Clock::now() - start_).count() > opt_.time_limit_s)
-      return true;
-    return false;
+    return slot;
   }
-  std::uint64_t nodes() const {
-    std::uint64_t n = 0;
-    for (auto& x : nodes_) n += x.load(std::memory_order_relaxed);
-    return n;
-  }
-  std::uint64_t fails() const {
-    std::uint64_t n = 0;
-    for (auto& x : fails_) n += x.load(std::memory_order_relaxed);
-    return n;
-  }
-  bool interrupted() const { return interrupted_.load(); }
 
  private:
-  struct alignas(64) Counter {
-    std::uint64_t v = 0;
+  /// One cache line per worker: every node writes its worker's line.
+  struct alignas(64) PerWorker {
+    std::atomic<std::uint64_t> nodes{0}, fails{0};
+    std::uint64_t calls = 0;
   };
   const SearchOptions& opt_;
   const Collector& col_;
   Clock::time_point start_;
   std::atomic<int> next_slot_{0};
-  std::atomic<std::uint64_t> nodes_[max_workers] = {};
-  std::atomic<std::uint64_t> fails_[max_workers] = {};
-  Counter calls_[max_workers];
+  PerWorker w_[max_workers];
   std::atomic<bool> interrupted_{false};
+  std::atomic<std::uint64_t> done_nodes_{0}, done_fails_{0};
 };
+
+struct SplitResult {
+  Gecode::Search::Statistics stats;
+  bool stopped = false;
+};
+
+/// The embarrassingly parallel search of thesis 4.1.3: expand the tree
+/// breadth-first (one space per open node) until there are at least
+/// split * threads subproblems or nothing left to expand, then solve the
+/// subproblems with sequential DFS engines on `threads` threads. The
+/// subtrees partition the tree, so every solution is found exactly once.
+SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, unsigned threads,
+                         unsigned split, DriverStop& stop) {
+  SplitResult res;
+  struct Item {
+    Gecode::Space* space;
+    unsigned long depth;
+  };
+  std::deque<Item> open{{root, 0}};
+  const std::size_t target = static_cast<std::size_t>(std::max(1u, split)) * threads;
+  // Breadth-first expansion (sequential).
+  std::size_t expanded = 0;
+  while (!open.empty() && open.size() < target) {
+    Item it = open.front();
+    open.pop_front();
+    ++res.stats.node;
+    res.stats.depth = std::max(res.stats.depth, it.depth);
+    if (it.space->status() != Gecode::SS_BRANCH) {  // failed (solutions fail too)
+      ++res.stats.fail;
+      delete it.space;
+      continue;
+    }
+    const Gecode::Choice* ch = it.space->choice();
+    const unsigned alts = ch->alternatives();
+    for (unsigned a = 0; a < alts; ++a) {
+      Gecode::Space* c = a + 1 < alts ? it.space->clone() : it.space;
+      c->commit(*ch, a);
+      open.push_back({c, it.depth + 1});
+    }
+    delete ch;
+    if (++expanded % 1024 == 0 && stop.stop(res.stats, base)) break;
+  }
+  // Solve the subproblems.
+  std::mutex m;
+  std::atomic<bool> halted{false};
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      Gecode::Search::Statistics mine;
+      while (true) {
+        Item it;
+        {
+          std::lock_guard<std::mutex> lock(m);
+          if (open.empty() || halted.load()) break;
+          it = open.front();
+          open.pop_front();
+        }
+        Gecode::Search::Options o = base;
+        o.threads = 1;
+        o.clone = false;
+        Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(it.space), o);
+        while (HexSpace* sol = engine.next()) delete sol;
+        const Gecode::Search::Statistics es = engine.statistics();
+        stop.retire(es);
+        mine.node += es.node;
+        mine.fail += es.fail;
+        mine.propagate += es.propagate;
+        mine.depth = std::max(mine.depth, it.depth + es.depth);
+        if (engine.stopped()) halted.store(true);
+      }
+      std::lock_guard<std::mutex> lock(m);
+      res.stats.node += mine.node;
+      res.stats.fail += mine.fail;
+      res.stats.propagate += mine.propagate;
+      res.stats.depth = std::max(res.stats.depth, mine.depth);
+    });
+  for (auto& th : pool) th.join();
+  res.stopped = halted.load() || !open.empty();
+  for (Item& it : open) delete it.space;
+  return res;
+}
 
 }  // namespace
 
@@ -132,9 +229,12 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
     });
   }
 
+  const unsigned threads =
+      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+  st.threads = threads;
   Gecode::Search::Statistics s;
   bool stopped = false;
-  {
+  if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
     Gecode::DFS<HexSpace> engine(root, so);
     // Every solution is taken by the collector inside the search, so the
     // engine itself returns none; next() returns null when the tree is
@@ -142,8 +242,10 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
     while (HexSpace* sol = engine.next()) delete sol;
     s = engine.statistics();
     stopped = engine.stopped();
-    st.threads = so.threads < 1 ? std::max(1u, std::thread::hardware_concurrency())
-                                : static_cast<unsigned>(so.threads);
+  } else {
+    SplitResult r = split_search(root, so, threads, opt.split, stop);
+    s = r.stats;
+    stopped = r.stopped;
   }
   {
     std::lock_guard<std::mutex> lock(pm);

@@ -17,8 +17,23 @@
 
 namespace hexcp {
 
+/// How several threads share the tree.
+enum class ParallelMode {
+  /// Expand the tree breadth-first into at least split * threads
+  /// subproblems, then solve each with a sequential DFS on a pool of
+  /// threads (thesis 4.1.3). The default.
+  Split,
+  /// Gecode's parallel DFS with work stealing. In our measurements it
+  /// sometimes loses solutions on this model (about 1 run in 100 with 8
+  /// threads, 1 in 300 with 2, block_3x1x1 H<=12 V<=6); kept to reproduce
+  /// that, not for proofs.
+  GecodeStealing,
+};
+
 struct SearchOptions {
   unsigned threads = 1;          ///< 0 = all cores
+  ParallelMode parallel = ParallelMode::Split;
+  unsigned split = 64;           ///< Split: subproblems per thread (at least)
   std::uint64_t limit = 0;       ///< stop after this many solutions (0 = all)
   double time_limit_s = 0;       ///< 0 = none
   unsigned copy_distance = 8;    ///< Gecode's c_d

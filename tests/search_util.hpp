@@ -71,11 +71,12 @@ struct Found {
 };
 
 inline Found search(const Problem& pb, const ModelOptions& mo = {}, unsigned threads = 1,
-                    bool keep = true) {
+                    bool keep = true, unsigned split = 64) {
   Found f;
   std::mutex m;
   SearchOptions so;
   so.threads = threads;
+  so.split = split;
   f.stats = run_search(pb, mo, so, [&](std::uint64_t, const std::vector<Hex>& h, int interior) {
     if (keep) {
       std::lock_guard<std::mutex> lock(m);

@@ -65,7 +65,7 @@ TEST_CASE("search: each bundled block's own grid is found") {
 TEST_CASE("search: every solution written is a valid mesh (instances with many solutions)") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 6},
                             std::tuple{"block_2x1x1.mesh", 8, 12}, std::tuple{"cube.mesh", 8, 8}}) {
-    CAPTURE(name);
+    INFO("instance: " << name);
     const Problem pb = problem(name, h, v);
     Found f = search(pb);
     CHECK(f.stats.complete);
@@ -79,7 +79,7 @@ TEST_CASE("search: every solution written is a valid mesh (instances with many s
 TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, precedence forms") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 8},
                             std::tuple{"pyramid.mesh", 200, 5}}) {
-    CAPTURE(name);
+    INFO("instance: " << name);
     if (sanitized && std::string(name) == "block_2x2x1.mesh") continue;
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
@@ -109,11 +109,34 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
   }
 }
 
+TEST_CASE("search: the split parallel search finds the same meshes for any split") {
+  // Deep splits (thousands of subproblems) and shallow ones partition the
+  // tree differently; each must find every mesh exactly once.
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x1x1.mesh", 8, 12},
+                            std::tuple{"pyramid.mesh", 200, 4}}) {
+    INFO("instance: " << name);
+    const Problem pb = problem(name, h, v);
+    Found ref = search(pb);
+    REQUIRE(ref.stats.complete);
+    const auto ref_set = canonical_set(ref, pb.nb());
+    for (unsigned split : {1u, 8u, 500u}) {
+      for (unsigned threads : {2u, 3u}) {
+        CAPTURE(split);
+        CAPTURE(threads);
+        Found f = search(pb, {}, threads, true, split);
+        CHECK(f.stats.complete);
+        CHECK(f.stats.solutions == ref.stats.solutions);
+        CHECK(canonical_set(f, pb.nb()) == ref_set);
+      }
+    }
+  }
+}
+
 TEST_CASE("search: without symmetry breaking each mesh appears once per labelling") {
   // A mesh with k interior vertices has V!/(V-k)! labellings among V labels.
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 8, 4}, std::tuple{"block_2x1x1.mesh", 8, 6},
                             std::tuple{"block_2x1x1.mesh", 6, 4}}) {
-    CAPTURE(name);
+    INFO("instance: " << name);
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
@@ -135,7 +158,7 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
 TEST_CASE("search: every front heuristic finds the same meshes") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 6, 5}, std::tuple{"block_2x1x1.mesh", 8, 8},
                             std::tuple{"cube.mesh", 7, 8}, std::tuple{"block_3x1x1.mesh", 12, 4}}) {
-    CAPTURE(name);
+    INFO("instance: " << name);
     if (sanitized && h == 12) continue;
     const Problem pb = problem(name, h, v);
     std::set<Canon> ref;
