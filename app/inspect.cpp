@@ -215,7 +215,7 @@ int cmd_check(const std::vector<std::string>& args) {
     std::cerr << "hexcp check: " << e.what() << "\n";
     return exit_usage;
   }
-  int bad = 0;
+  int bad = 0, unreadable = 0;
   for (const auto& s : sols) {
     HexMeshReport r;
     TopologyReport t;
@@ -232,6 +232,7 @@ int cmd_check(const std::vector<std::string>& args) {
     // fails one is a mesh of another 3-manifold.
     const bool topo_ok = !topology || !read_error.empty() || (t.bipartite && t.even_2cycles);
     if (!ok || (!topo_ok && b.bounds_balls())) ++bad;
+    if (!read_error.empty()) ++unreadable;
     auto topology_line = [&] {
       std::string l = std::string("vertex graph ") + (t.bipartite ? "bipartite" : "NOT bipartite") +
                       "; " +
@@ -267,10 +268,12 @@ int cmd_check(const std::vector<std::string>& args) {
       }
       std::cout << j.dump() << "\n";
     } else if (!read_error.empty()) {
-      std::cout << read_error << "\n";
+      std::cerr << "hexcp check: " << read_error << "\n";
     } else if (ok) {
-      std::cout << s << ": valid: " << r.hexes << " hexahedra, " << r.interior_vertices
-                << " interior vertices, Euler characteristic " << r.euler
+      std::cout << s << ": valid: " << r.hexes << (r.hexes == 1 ? " hexahedron, " : " hexahedra, ")
+                << r.interior_vertices
+                << (r.interior_vertices == 1 ? " interior vertex" : " interior vertices")
+                << ", Euler characteristic " << r.euler
                 << (r.mirrored ? " (mirrored: every hexahedron is inverted)" : "") << "\n";
       if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
     } else {
@@ -280,7 +283,7 @@ int cmd_check(const std::vector<std::string>& args) {
       if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
     }
   }
-  return bad ? 1 : 0;
+  return unreadable ? exit_usage : bad ? 1 : 0;
 }
 
 int cmd_convert(const std::vector<std::string>& args) {

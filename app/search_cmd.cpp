@@ -28,6 +28,11 @@ extern "C" void on_signal(int sig) {
   std::signal(sig, SIG_DFL);  // a second signal ends the process at once
 }
 
+template <class N>
+std::string plural(N n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 std::string solution_name(std::uint64_t i) {
   std::ostringstream s;
   s << "solution-" << std::setw(6) << std::setfill('0') << i << ".mesh";
@@ -41,8 +46,8 @@ int cmd_search(const std::vector<std::string>& args) {
   std::string file, out_dir, front, precedence = "builtin", vorder = "min-domain",
                                      valorder = "increasing";
   int max_hexes = -1, max_interior = -1;
-  unsigned threads = 1;
-  std::uint64_t limit = 0;
+  int threads = 1;
+  long long limit = 0;
   double time_limit = 0, progress = 5;
   std::string known_fronts;
   for (auto* h : branch::front_heuristics())
@@ -91,6 +96,11 @@ int cmd_search(const std::vector<std::string>& args) {
              pos, vm, &status))
     return status;
   const bool json = vm.count("json") > 0, quiet = vm.count("quiet") > 0;
+  if (threads < 0 || limit < 0 || time_limit < 0 || progress < 0) {
+    std::cerr << "hexcp search: --threads, --limit, --time-limit and --progress must not be "
+                 "negative\n";
+    return exit_usage;
+  }
   std::ostream& human = json ? std::cerr : std::cout;
 
   ModelOptions mo;
@@ -162,7 +172,7 @@ int cmd_search(const std::vector<std::string>& args) {
   }
 
   SearchOptions so;
-  so.threads = threads;
+  so.threads = static_cast<unsigned>(threads);
   const std::string parallel = vm["parallel"].as<std::string>();
   if (parallel == "split") so.parallel = ParallelMode::Split;
   else if (parallel == "gecode") so.parallel = ParallelMode::GecodeStealing;
@@ -171,7 +181,7 @@ int cmd_search(const std::vector<std::string>& args) {
     return exit_usage;
   }
   so.split = vm["split"].as<unsigned>();
-  so.limit = limit;
+  so.limit = static_cast<std::uint64_t>(limit);
   so.time_limit_s = time_limit;
   so.copy_distance = vm["copy-distance"].as<unsigned>();
   so.adaptive_distance = vm["adaptive-distance"].as<unsigned>();
@@ -189,8 +199,9 @@ int cmd_search(const std::vector<std::string>& args) {
       write_mesh(path.string(), m);
       if (vtk) write_mesh(path.replace_extension(".vtk").string(), m);
       if (!quiet && !json)
-        std::cerr << "solution " << i << ": " << hexes.size() << " hexahedra, " << interior
-                  << " interior vertices -> " << path.string() << "\n";
+        std::cerr << "solution " << i << ": " << plural(hexes.size(), "hexahedron", "hexahedra")
+                  << ", " << plural(interior, "interior vertex", "interior vertices") << " -> "
+                  << path.string() << "\n";
     } catch (const std::exception& e) {
       write_error = e.what();
       return false;
@@ -212,8 +223,9 @@ int cmd_search(const std::vector<std::string>& args) {
 
   if (!write_error.empty()) std::cerr << "hexcp search: " << write_error << "\n";
   human << (st.complete ? "complete" : st.interrupted ? "INTERRUPTED" : "stopped") << ": "
-        << st.solutions << " mesh" << (st.solutions == 1 ? "" : "es") << " with at most "
-        << max_hexes << " hexahedra and " << max_interior << " interior vertices"
+        << plural(st.solutions, "mesh", "meshes") << " with at most "
+        << plural(max_hexes, "hexahedron", "hexahedra") << " and "
+        << plural(max_interior, "interior vertex", "interior vertices")
         << (st.complete ? "" : " found so far (the search is not complete)") << "\n"
         << "  nodes " << st.nodes << ", failures " << st.failures << ", max depth "
         << st.max_depth << ", " << std::fixed << std::setprecision(3) << st.time_s << " s, "
@@ -221,8 +233,8 @@ int cmd_search(const std::vector<std::string>& args) {
         << " slots\n";
   human.unsetf(std::ios::floatfield);
   if (st.min_hexes_found >= 0)
-    human << "  smallest found: " << st.min_hexes_found << " hexahedra, "
-          << st.min_interior_vertices_found << " interior vertices\n";
+    human << "  smallest found: " << plural(st.min_hexes_found, "hexahedron", "hexahedra") << ", "
+          << plural(st.min_interior_vertices_found, "interior vertex", "interior vertices") << "\n";
   if (json) {
     Json j;
     j.unum("solutions", st.solutions)

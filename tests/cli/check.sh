@@ -58,10 +58,10 @@ err="$("$hexcp" check "$tmp/garbage.mesh" "$data/grids/cube.mesh" 2>&1 >/dev/nul
 [[ $rc -eq 2 ]] || fail "check with a garbage boundary exited $rc, expected 2"
 grep -qF "$tmp/garbage.mesh:4:" <<<"$err" || fail "check with a garbage boundary: no 'garbage.mesh:4:' in: $err"
 
-# garbage as a solution: not valid (non-zero exit), "file:line:" reported
+# garbage as a solution: bad input (exit 2), "file:line:" reported
 rc=0
 out="$("$hexcp" check "$data/cube.mesh" "$tmp/garbage.mesh" 2>&1)" || rc=$?
-[[ $rc -ne 0 ]] || fail "check of a garbage solution exited 0"
+[[ $rc -eq 2 ]] || fail "check of a garbage solution exited $rc, expected 2"
 grep -qF "$tmp/garbage.mesh:4:" <<<"$out" || fail "check of a garbage solution: no 'garbage.mesh:4:' in: $out"
 
 # usage errors: exit 2
