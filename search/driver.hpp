@@ -24,9 +24,11 @@ enum class ParallelMode {
   /// threads (thesis 4.1.3). The default.
   Split,
   /// Gecode's parallel DFS with work stealing. In our measurements it
-  /// sometimes loses solutions on this model (about 1 run in 100 with 8
-  /// threads, 1 in 300 with 2, block_3x1x1 H<=12 V<=6); kept to reproduce
-  /// that, not for proofs.
+  /// sometimes loses solutions on this model (about 1 run in 25 with 8
+  /// threads, 1 in 300 with 2, block_3x1x1 H<=12 V<=6), most likely through
+  /// a race in Gecode 6.2's termination detection (a thief is counted busy
+  /// only after it has released the victim's lock; see docs/model.md).
+  /// Kept to reproduce that, not for proofs.
   GecodeStealing,
 };
 

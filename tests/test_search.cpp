@@ -62,6 +62,21 @@ TEST_CASE("search: each bundled block's own grid is found") {
   }
 }
 
+TEST_CASE("search: the solid torus ring's own grid is found (invariants forced on)") {
+  // Both invariants are sound for any domain embedded in R^3 with a
+  // bipartite, connected boundary (docs/model.md); off by default here.
+  if (sanitized) return;  // 460,000 nodes: Release only
+  const Problem pb = problem("torus_ring.mesh", 8, 0);
+  ModelOptions mo;
+  mo.bipartite = Switch::On;
+  mo.homology = Switch::On;
+  MeshData grid = read_mesh(std::string(HEXCP_SOURCE_DIR) + "/examples/data/grids/torus_ring.mesh");
+  Found f = search(pb, mo, 2);
+  CHECK(f.stats.complete);
+  require_all_valid(pb, f);
+  CHECK(canonical_set(f, pb.nb()).count(canonical(grid.hexes, pb.nb())) == 1);
+}
+
 TEST_CASE("search: every solution written is a valid mesh (instances with many solutions)") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 6},
                             std::tuple{"block_2x1x1.mesh", 8, 12}, std::tuple{"cube.mesh", 8, 8}}) {
