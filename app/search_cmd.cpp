@@ -197,7 +197,7 @@ int cmd_search(const std::vector<std::string>& args) {
                                  pb->nb() + interior);
       auto path = std::filesystem::path(out_dir) / solution_name(i);
       write_mesh(path.string(), m);
-      if (vtk) write_mesh(path.replace_extension(".vtk").string(), m);
+      if (vtk) write_mesh(std::filesystem::path(path).replace_extension(".vtk").string(), m);
       if (!quiet && !json)
         std::cerr << "solution " << i << ": " << plural(hexes.size(), "hexahedron", "hexahedra")
                   << ", " << plural(interior, "interior vertex", "interior vertices") << " -> "

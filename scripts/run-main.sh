@@ -26,8 +26,10 @@ main_job() {
   run "$hexcp" search "$data/block_2x1x1.mesh" --max-hexes 2 --max-interior-vertices 0
 
   echo "== exhaustive search: no mesh at these levels"
-  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 9 --progress 0
-  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 18 --progress 0
+  echo "   (the thesis proved: Schneiders' pyramid needs at least 18 interior vertices and 17"
+  echo "    hexahedra, the octagonal spindle at least 29 interior vertices and 21 hexahedra)"
+  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 10 --threads 0 --progress 0
+  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 19 --threads 0 --progress 0
 }
 # ------------------------------------------------------------------------
 
