@@ -1,0 +1,162 @@
+// hexcp — the command: options shared by `search` and `bound`.
+#include "app/search_options.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <tuple>
+
+namespace hexcp::app {
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  g_interrupt.store(true);
+  std::signal(sig, SIG_DFL);  // a second signal ends the process at once
+}
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+const std::atomic<bool>* InterruptGuard::flag() { return &g_interrupt; }
+
+int InterruptGuard::status() {
+  return g_interrupt.load() ? 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT) : 0;
+}
+
+void add_rule_options(po::options_description& desc) {
+  std::string known;
+  for (auto* h : branch::front_heuristics()) {
+    if (!known.empty()) known += '|';
+    known += h->name();
+  }
+  desc.add_options()(
+      "front", po::value<std::string>()->default_value(""),
+      ("front heuristic: " + known + " (default " + branch::front_heuristics().front()->name() +
+       ")")
+          .c_str())(
+      "vertex-order", po::value<std::string>()->default_value("min-domain"),
+      "free vertex to branch on: min-domain|in-order")(
+      "value-order", po::value<std::string>()->default_value("increasing"),
+      "order of candidate labels: increasing|decreasing")(
+      "precedence", po::value<std::string>()->default_value("builtin"),
+      "interior-label symmetry breaking: builtin (in the brancher)|gecode (precede())|none")(
+      "no-front-bound", "do not fail when the slots left cannot close the front")(
+      "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
+      "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
+      "no-bipartite", "drop the bipartite rule")(
+      "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
+      "no-homology", "drop the Z2-homology rule");
+}
+
+void add_engine_options(po::options_description& desc) {
+  desc.add_options()("threads,t", po::value<int>()->default_value(1),
+                     "search threads; 0 = all cores")(
+      "parallel", po::value<std::string>()->default_value("split"),
+      "with several threads: split (breadth-first split into subproblems, each solved by a "
+      "sequential DFS; thesis 4.1.3) or gecode (Gecode's work-stealing parallel DFS, which has "
+      "been seen to lose solutions on this model: not for proofs)")(
+      "split", po::value<unsigned>()->default_value(64), "split: at least K subproblems per thread")(
+      "time-limit", po::value<double>()->default_value(0), "stop after S seconds (0 = none)")(
+      "progress", po::value<double>()->default_value(5),
+      "progress on stderr every S seconds (0 = never)")(
+      "copy-distance", po::value<unsigned>()->default_value(8), "Gecode's recomputation c_d")(
+      "adaptive-distance", po::value<unsigned>()->default_value(2),
+      "Gecode's adaptive recomputation a_d");
+}
+
+bool read_rule_options(const po::variables_map& vm, const std::string& cmd, ModelOptions* mo) {
+  auto bad = [&](const std::string& m) {
+    std::cerr << "hexcp " << cmd << ": " << m << "\n";
+    return false;
+  };
+  mo->front = vm["front"].as<std::string>();
+  mo->front_bound = vm.count("no-front-bound") == 0;
+  mo->front_lookahead = vm.count("no-front-lookahead") == 0;
+  for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
+                             std::tuple{"homology", "no-homology", &mo->homology}}) {
+    if (vm.count(on) && vm.count(off))
+      return bad(std::string("--") + on + " and --" + off + " contradict each other");
+    *sw = vm.count(on) ? Switch::On : vm.count(off) ? Switch::Off : Switch::Auto;
+  }
+  const std::string precedence = vm["precedence"].as<std::string>();
+  if (precedence == "builtin") {
+    mo->builtin_precedence = true;
+  } else if (precedence == "gecode") {
+    mo->builtin_precedence = false;
+    mo->gecode_precede = true;
+  } else if (precedence == "none") {
+    mo->builtin_precedence = false;
+  } else {
+    return bad("--precedence must be builtin, gecode or none");
+  }
+  const std::string vorder = vm["vertex-order"].as<std::string>();
+  if (vorder == "min-domain") mo->vertex_order = branch::VertexOrder::MinDomain;
+  else if (vorder == "in-order") mo->vertex_order = branch::VertexOrder::InOrder;
+  else return bad("--vertex-order must be min-domain or in-order");
+  const std::string valorder = vm["value-order"].as<std::string>();
+  if (valorder == "increasing") mo->value_order = branch::ValueOrder::Increasing;
+  else if (valorder == "decreasing") mo->value_order = branch::ValueOrder::Decreasing;
+  else return bad("--value-order must be increasing or decreasing");
+  return true;
+}
+
+bool read_engine_options(const po::variables_map& vm, const std::string& cmd, SearchOptions* so) {
+  auto bad = [&](const std::string& m) {
+    std::cerr << "hexcp " << cmd << ": " << m << "\n";
+    return false;
+  };
+  const int threads = vm["threads"].as<int>();
+  const double time_limit = vm["time-limit"].as<double>(), progress = vm["progress"].as<double>();
+  if (threads < 0 || time_limit < 0 || progress < 0)
+    return bad("--threads, --time-limit and --progress must not be negative");
+  so->threads = static_cast<unsigned>(threads);
+  const std::string parallel = vm["parallel"].as<std::string>();
+  if (parallel == "split") so->parallel = ParallelMode::Split;
+  else if (parallel == "gecode") so->parallel = ParallelMode::GecodeStealing;
+  else return bad("--parallel must be split or gecode");
+  so->split = vm["split"].as<unsigned>();
+  so->time_limit_s = time_limit;
+  so->progress_every_s = vm.count("quiet") ? 0 : progress;
+  so->copy_distance = vm["copy-distance"].as<unsigned>();
+  so->adaptive_distance = vm["adaptive-distance"].as<unsigned>();
+  so->interrupt = InterruptGuard::flag();
+  return true;
+}
+
+void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::string& cmd) {
+  if (mo.bipartite == Switch::On && !pb.boundary().bipartite())
+    std::cerr << "hexcp " << cmd
+              << ": warning: --bipartite on a boundary that is not bipartite: no mesh can pass "
+                 "it\n";
+  if (mo.homology == Switch::On)
+    for (const auto& c : pb.boundary().components())
+      if (c.nesting != 0) {
+        std::cerr << "hexcp " << cmd << ": warning: --homology with a boundary component "
+                  << (c.nesting > 0 ? "inside another" : "that may lie inside another")
+                  << ": unsound when H2(domain; Z2) != 0 (see hexcp info)\n";
+        break;
+      }
+}
+
+void print_progress(const Progress& p) {
+  std::fprintf(stderr, "[%8.1fs] %llu nodes (%.0f/s), %llu failures, %llu solutions\n", p.time_s,
+               static_cast<unsigned long long>(p.nodes), p.time_s > 0 ? p.nodes / p.time_s : 0.0,
+               static_cast<unsigned long long>(p.failures),
+               static_cast<unsigned long long>(p.solutions));
+}
+
+}  // namespace hexcp::app
