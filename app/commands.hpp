@@ -12,6 +12,7 @@ int cmd_info(const std::vector<std::string>& args);
 int cmd_check(const std::vector<std::string>& args);
 int cmd_convert(const std::vector<std::string>& args);
 int cmd_search(const std::vector<std::string>& args);
+int cmd_bound(const std::vector<std::string>& args);
 
 /// Exit status for bad input or usage.
 constexpr int exit_usage = 2;

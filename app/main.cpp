@@ -17,6 +17,8 @@ const char* usage =
     "  check BOUNDARY SOLUTION...  validate hexahedral meshes against a boundary\n"
     "  convert IN OUT              convert between .mesh, .obj, .off (in) and .mesh, .vtk (out)\n"
     "  search BOUNDARY -H H -V V   list every mesh with at most H hexahedra and V interior vertices\n"
+    "  bound BOUNDARY --by interior-vertices|hexes --to B\n"
+    "                              exhaust levels A..B: \"no mesh with at most k ...\" (thesis 4.1.4)\n"
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
 
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   if (cmd == "check") return hexcp::app::cmd_check(args);
   if (cmd == "convert") return hexcp::app::cmd_convert(args);
   if (cmd == "search") return hexcp::app::cmd_search(args);
+  if (cmd == "bound") return hexcp::app::cmd_bound(args);
   std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
   return hexcp::app::exit_usage;
 }

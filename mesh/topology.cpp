@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <queue>
 #include <set>
@@ -119,6 +120,99 @@ TopologyReport check_topology(const std::vector<Quad>& boundary_quads,
   r.odd_cycle_quads = odd_2cycle(quads, &r.quads, &r.edges, &r.cycle_rank);
   r.even_2cycles = r.odd_cycle_quads == 0;
   return r;
+}
+
+namespace {
+
+/// Whether the set of cube faces `shared` (bit f = cube::faces[f]) is a
+/// disk: 1 to 5 faces, connected, and not the 4 faces around an axis.
+bool faces_form_disk(unsigned shared) {
+  const int n = std::popcount(shared);
+  if (n == 0 || n == 6) return false;
+  // Opposite faces: (0,1), (2,4), (3,5) in cube::faces order.
+  const int opposite[6] = {1, 0, 4, 5, 2, 3};
+  if (n == 2) {
+    const int a = std::countr_zero(shared);
+    return !(shared & (1u << opposite[a]));
+  }
+  if (n == 4) {
+    // The complement is 2 faces: a disk iff they are adjacent.
+    const unsigned c = ~shared & 63u;
+    const int a = std::countr_zero(c);
+    return !(c & (1u << opposite[a]));
+  }
+  return true;  // 1, 3 or 5 faces of a cube are always a disk
+}
+
+}  // namespace
+
+bool ball_by_shelling(const std::vector<Hex>& hexes, long budget) {
+  const int nh = static_cast<int>(hexes.size());
+  if (nh == 0) return false;
+  std::map<int, int> vcount;                  // vertex -> hexahedra left containing it
+  std::map<std::array<int, 2>, int> ecount;   // edge -> hexahedra left
+  std::map<std::array<int, 4>, int> fcount;   // face (sorted) -> hexahedra left
+  auto edge_key = [](int a, int b) { return std::array<int, 2>{std::min(a, b), std::max(a, b)}; };
+  auto face_key = [](const Hex& h, int f) {
+    std::array<int, 4> k;
+    for (int i = 0; i < 4; ++i) k[i] = h[cube::faces[f][i]];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  auto account = [&](const Hex& h, int d) {
+    for (int v : h) vcount[v] += d;
+    for (auto [a, b] : cube::edges) ecount[edge_key(h[a], h[b])] += d;
+    for (int f = 0; f < 6; ++f) fcount[face_key(h, f)] += d;
+  };
+  // Whether hexahedron k meets the others left in a disk of its faces.
+  auto peelable = [&](int k) {
+    const Hex& h = hexes[k];
+    unsigned shared = 0;
+    for (int f = 0; f < 6; ++f)
+      if (fcount[face_key(h, f)] > 1) shared |= 1u << f;
+    if (!faces_form_disk(shared)) return false;
+    unsigned vin = 0;
+    for (int f = 0; f < 6; ++f)
+      if (shared & (1u << f))
+        for (int i : cube::faces[f]) vin |= 1u << i;
+    for (int i = 0; i < 8; ++i)
+      if (vcount[h[i]] > 1 && !(vin & (1u << i))) return false;
+    for (auto [a, b] : cube::edges) {
+      if (ecount[edge_key(h[a], h[b])] <= 1) continue;
+      bool in_face = false;
+      for (int f = 0; f < 6 && !in_face; ++f) {
+        if (!(shared & (1u << f))) continue;
+        const auto& c = cube::faces[f];
+        for (int i = 0; i < 4; ++i)
+          if ((c[i] == a && c[(i + 1) & 3] == b) || (c[i] == b && c[(i + 1) & 3] == a))
+            in_face = true;
+      }
+      if (!in_face) return false;
+    }
+    return true;
+  };
+  for (const Hex& h : hexes) account(h, +1);
+  // Depth-first over peeling orders, remembering sets already shown stuck.
+  std::vector<char> alive(nh, 1);
+  std::set<std::vector<char>> stuck;
+  long steps = 0;
+  std::function<bool(int)> peel = [&](int left) -> bool {
+    if (left == 1) return true;
+    if (stuck.count(alive) || ++steps > budget) return false;
+    for (int k = 0; k < nh; ++k) {
+      if (!alive[k] || !peelable(k)) continue;
+      account(hexes[k], -1);
+      alive[k] = 0;
+      const bool ok = peel(left - 1);
+      alive[k] = 1;
+      account(hexes[k], +1);
+      if (ok) return true;
+      if (steps > budget) return false;
+    }
+    stuck.insert(alive);
+    return false;
+  };
+  return peel(nh);
 }
 
 }  // namespace hexcp

@@ -49,4 +49,17 @@ long odd_2cycle(const std::vector<Quad>& quads, long* num_quads = nullptr,
 TopologyReport check_topology(const std::vector<Quad>& boundary_quads,
                               const std::vector<Hex>& hexes, int num_vertices);
 
+/// A sufficient test that a valid combinatorial mesh is a mesh of the
+/// 3-ball, by shelling: peel off, one at a time, a hexahedron h
+/// whose intersection with the other hexahedra is a disk made of its faces
+/// (1 to 5 shared faces forming a disk of the cube's boundary, and every
+/// vertex and edge of h that lies in another hexahedron lies in a shared
+/// face). If this reaches a single hexahedron, the mesh is a ball: gluing a
+/// ball to a ball along a disk of both boundaries gives a ball. Peeling
+/// orders are searched depth-first (a peel can leave a non-ball, e.g. the
+/// middle of an L of three cubes), sets already stuck are remembered, and
+/// at most `budget` sets are visited. False means "not shown" (the mesh may
+/// be a non-shellable ball, or the budget ran out), never "not a ball".
+bool ball_by_shelling(const std::vector<Hex>& hexes, long budget = 100000);
+
 }  // namespace hexcp
