@@ -57,6 +57,7 @@ foreach(src IN LISTS HEXCP_EXAMPLES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hexcp_search)
+  target_compile_definitions(${name} PRIVATE HEXCP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/examples/data")
 endforeach()
 
 if(HEXCP_TESTS)

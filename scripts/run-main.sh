@@ -25,16 +25,14 @@ main_job() {
   run "$hexcp" search "$data/cube.mesh" --max-hexes 1 --max-interior-vertices 0
   run "$hexcp" search "$data/block_2x1x1.mesh" --max-hexes 2 --max-interior-vertices 0
 
-  echo "== exhaustive search: no mesh at these levels"
-  echo "   (the thesis proved: Schneiders' pyramid needs at least 18 interior vertices and 17"
-  echo "    hexahedra, the octagonal spindle at least 29 interior vertices and 21 hexahedra)"
-  run "$hexcp" search "$data/pyramid.mesh" --max-hexes 200 --max-interior-vertices 10 --threads 0 --progress 0
-  run "$hexcp" search "$data/spindle.mesh" --max-hexes 200 --max-interior-vertices 19 --threads 0 --progress 0
+  echo "== the example lower bounds (examples/pyramid_lower_bound.cpp, spindle_lower_bound.cpp)"
+  run "$build/pyramid_lower_bound"
+  run "$build/spindle_lower_bound"
 }
 # ------------------------------------------------------------------------
 
 run() {
-  echo "\$ hexcp ${*:2}"
+  echo "\$ $(basename "$1") ${*:2}"
   "$@"
   echo
 }

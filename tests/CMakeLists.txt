@@ -18,3 +18,10 @@ foreach(t IN LISTS HEXCP_SHELL_TESTS)
   add_test(NAME cli.${name} COMMAND bash ${t} $<TARGET_FILE:hexcp> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The example programs, at small levels.
+foreach(ex pyramid_lower_bound spindle_lower_bound)
+  add_test(NAME example.${ex} COMMAND ${ex} --interior 5 --hexes 6 --threads 2)
+  set_tests_properties(example.${ex} PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "proven here: no mesh with at most 5 interior vertices, none with at most 6 hexahedra")
+endforeach()

@@ -1,0 +1,64 @@
+// hexcp examples: proving lower bounds level by level (thesis 4.1.4).
+//
+// prove_levels() runs the exhaustive search at k = from, from + 1, ... and
+// stops at the first level with a mesh, or after `to`. A level with no mesh
+// is a proof: "no hexahedral mesh with at most k interior vertices" (or
+// hexahedra). Used by pyramid_lower_bound.cpp and spindle_lower_bound.cpp.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "mesh/io.hpp"
+#include "mesh/topology.hpp"
+#include "search/driver.hpp"
+
+namespace hexcp::example {
+
+enum class By { InteriorVertices, Hexahedra };
+
+/// The largest level proven empty (from - 1 if none), or -(level + 2) if a
+/// combinatorial mesh was found at `level` (`hexcp bound` then tells
+/// whether it is a ball).
+inline int prove_levels(const QuadMesh& boundary, By by, int from, int to, unsigned threads) {
+  const char* what = by == By::InteriorVertices ? "interior vertices" : "hexahedra";
+  const char* one = by == By::InteriorVertices ? "interior vertex" : "hexahedron";
+  int proven = from - 1;
+  for (int k = from; k <= to; ++k) {
+    // H <= 200 does not bind a search by interior vertices; 8 interior
+    // vertices per hexahedron do not bind a search by hexahedra.
+    const Problem pb(boundary, by == By::InteriorVertices ? Limits{200, k} : Limits{k, 8 * k});
+    SearchOptions so;
+    so.threads = threads;
+    so.limit = 1;
+    const SearchStats st = run_search(pb, ModelOptions{}, so);
+    std::printf("  at most %2d %-17s %-6s %12llu nodes %9.2f s\n", k, k == 1 ? one : what,
+                st.solutions ? "MESH" : "none", static_cast<unsigned long long>(st.nodes),
+                st.time_s);
+    std::fflush(stdout);
+    if (st.solutions) return -(k + 2);
+    if (!st.complete) break;
+    proven = k;
+  }
+  return proven;
+}
+
+/// The bundled boundary `name`, from the source tree or from the folder
+/// given as argv[1].
+inline QuadMesh bundled(const char* name, int argc, char** argv) {
+  std::string dir = HEXCP_DATA_DIR;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (!std::strcmp(argv[i], "--data")) dir = argv[i + 1];
+  return QuadMesh::from_data(read_mesh(dir + "/" + name));
+}
+
+/// The value of option `flag` (an integer), or `fallback`.
+inline int int_option(int argc, char** argv, const char* flag, int fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (!std::strcmp(argv[i], flag)) return std::atoi(argv[i + 1]);
+  return fallback;
+}
+
+}  // namespace hexcp::example
