@@ -98,6 +98,7 @@ int cmd_bound(const std::vector<std::string>& args) {
       return exit_usage;
     }
     if (level == from) {
+      if (!check_user_constraints(*pb, mo, "bound")) return exit_usage;
       warn_unsound_rules(*pb, mo, "bound");
       for (auto& o : pb->obstructions())
         std::cerr << "hexcp bound: " << file << ": no mesh exists: " << o << "\n";

@@ -67,6 +67,7 @@ int cmd_search(const std::vector<std::string>& args) {
     std::cerr << "hexcp search: " << e.what() << "\n";
     return exit_usage;
   }
+  if (!check_user_constraints(*pb, mo, "search")) return exit_usage;
   warn_unsound_rules(*pb, mo, "search");
   for (auto& o : pb->obstructions())
     std::cerr << "hexcp search: " << file << ": no mesh exists: " << o << "\n";

@@ -59,7 +59,10 @@ void add_rule_options(po::options_description& desc) {
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
       "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
-      "no-homology", "drop the Z2-homology rule");
+      "no-homology", "drop the Z2-homology rule")(
+      "forbid-edge", po::value<std::vector<std::string>>()->composing(),
+      "A,B: vertices A and B (1-based) must not be joined by an edge (repeatable; the worked "
+      "example of docs/extending.md)");
 }
 
 void add_engine_options(po::options_description& desc) {
@@ -92,6 +95,15 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
       return bad(std::string("--") + on + " and --" + off + " contradict each other");
     *sw = vm.count(on) ? Switch::On : vm.count(off) ? Switch::Off : Switch::Auto;
   }
+  if (vm.count("forbid-edge"))
+    for (const std::string& p : vm["forbid-edge"].as<std::vector<std::string>>()) {
+      int a = 0, b = 0;
+      char comma = 0, extra = 0;
+      if (std::sscanf(p.c_str(), "%d %c %d %c", &a, &comma, &b, &extra) != 3 || comma != ',' ||
+          a < 1 || b < 1 || a == b)
+        return bad("--forbid-edge wants two different 1-based vertex numbers A,B, not '" + p + "'");
+      mo->forbidden_edges.emplace_back(a - 1, b - 1);
+    }
   const std::string precedence = vm["precedence"].as<std::string>();
   if (precedence == "builtin") {
     mo->builtin_precedence = true;
@@ -134,6 +146,16 @@ bool read_engine_options(const po::variables_map& vm, const std::string& cmd, Se
   so->copy_distance = vm["copy-distance"].as<unsigned>();
   so->adaptive_distance = vm["adaptive-distance"].as<unsigned>();
   so->interrupt = InterruptGuard::flag();
+  return true;
+}
+
+bool check_user_constraints(const Problem& pb, const ModelOptions& mo, const std::string& cmd) {
+  for (auto [a, b] : mo.forbidden_edges)
+    if (a >= pb.nb() || b >= pb.nb()) {
+      std::cerr << "hexcp " << cmd << ": --forbid-edge " << a + 1 << "," << b + 1
+                << ": only boundary vertices (1.." << pb.nb() << ") can be named\n";
+      return false;
+    }
   return true;
 }
 

@@ -23,6 +23,10 @@ void add_engine_options(po::options_description& desc);
 bool read_rule_options(const po::variables_map& vm, const std::string& cmd, ModelOptions* mo);
 bool read_engine_options(const po::variables_map& vm, const std::string& cmd, SearchOptions* so);
 
+/// --forbid-edge names boundary vertices only (interior labels are only
+/// fixed up to renaming); prints "hexcp CMD: ..." and returns false if not.
+bool check_user_constraints(const Problem& pb, const ModelOptions& mo, const std::string& cmd);
+
 /// Warnings for rules forced on where they are unsound (see `hexcp info`).
 void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::string& cmd);
 

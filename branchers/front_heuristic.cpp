@@ -108,13 +108,45 @@ class Fewest : public FrontHeuristic {
   }
 };
 
+/// The worked example of docs/extending.md: as "fewest", but among the
+/// quads with the fewest candidates the newest one, so that the front
+/// advances from where it last moved.
+class FewestNewest : public FrontHeuristic {
+ public:
+  std::string name() const override { return "fewest-newest"; }
+  std::string description() const override {
+    return "the open quad whose most constrained free vertex has the fewest candidates "
+           "(ties: the newest)";
+  }
+  bool needs_relations() const override { return true; }
+  int select(const FrontState& s) const override {
+    int best = -1, best_score = INT_MAX;
+    for (int q = s.front.size() - 1; q >= 0; --q) {
+      if (!s.front.is_open(q)) continue;
+      int score;
+      if (s.min_candidates) {
+        score = s.min_candidates[q];
+      } else {
+        auto c = glue_candidates(s, q);
+        score = *std::min_element(c.begin(), c.end());
+      }
+      if (score < best_score) {
+        best = q;
+        best_score = score;
+      }
+    }
+    return best;
+  }
+};
+
 }  // namespace
 
 const std::vector<const FrontHeuristic*>& front_heuristics() {
   static const First first;
   static const Last last;
   static const Fewest fewest;
-  static const std::vector<const FrontHeuristic*> all{&fewest, &first, &last};
+  static const FewestNewest fewest_newest;
+  static const std::vector<const FrontHeuristic*> all{&fewest, &first, &last, &fewest_newest};
   return all;
 }
 

@@ -7,6 +7,7 @@
 #include "propagators/bipartite.hpp"
 #include "propagators/edge_diagonal_disjoint.hpp"
 #include "propagators/face_match.hpp"
+#include "propagators/forbidden_edges.hpp"
 #include "propagators/z2_homology.hpp"
 #include "symmetry/interior_precedence.hpp"
 
@@ -22,6 +23,7 @@ std::vector<std::string> RuleSet::names() const {
   if (gecode_precede) r.push_back("gecode-precede");
   if (bipartite) r.push_back("bipartite");
   if (homology) r.push_back("z2-homology");
+  if (forbidden_edges) r.push_back("forbidden-edges");
   return r;
 }
 
@@ -31,6 +33,7 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   auto on = [&](Switch s) { return s == Switch::On || (s == Switch::Auto && balls); };
   r.bipartite = on(opt.bipartite);
   r.homology = on(opt.homology);
+  r.forbidden_edges = !opt.forbidden_edges.empty();
   r.front_bound = opt.front_bound;
   r.front_lookahead = opt.front_lookahead;
   r.builtin_precedence = opt.builtin_precedence;
@@ -60,6 +63,7 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   if (rules.bipartite) prop::bipartite(*this, x, pb);
   if (rules.homology) prop::z2_homology(*this, x, pb);
   if (rules.gecode_precede) sym::post_interior_precedence(*this, x, pb);
+  prop::forbidden_edges(*this, x, pb, opt.forbidden_edges);
 
   branch::FrontBrancherOptions bo;
   bo.heuristic = branch::find_front_heuristic(rules.front);

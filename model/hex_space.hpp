@@ -37,6 +37,10 @@ struct ModelOptions {
   bool gecode_precede = false;
   /// Vertex distinctness within a hexahedron with Gecode's distinct().
   Gecode::IntPropLevel distinct_level = Gecode::IPL_VAL;
+  /// A user constraint (the worked example of docs/extending.md): vertex
+  /// pairs (0-based labels) that must not be edges. Read by the propagator
+  /// during the search: these options must outlive it.
+  std::vector<std::pair<int, int>> forbidden_edges;
   /// Topological rules (propagators/bipartite.hpp, z2_homology.hpp): Auto
   /// posts them iff the boundary bounds balls (QuadMesh::bounds_balls()),
   /// where both are sound; On forces them (sound only under the conditions
@@ -53,6 +57,7 @@ struct RuleSet {
   bool gecode_precede = false;
   bool bipartite = false;
   bool homology = false;
+  bool forbidden_edges = false;
   std::string front;
   std::vector<std::string> names() const;  ///< for reports: every rule on
 };

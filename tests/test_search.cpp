@@ -80,7 +80,8 @@ TEST_CASE("search: the solid torus ring's own grid is found (invariants forced o
 TEST_CASE("search: every solution written is a valid mesh (instances with many solutions)") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 6},
                             std::tuple{"block_2x1x1.mesh", 8, 12}, std::tuple{"cube.mesh", 8, 8}}) {
-    INFO("instance: " << name);
+    const std::string instance = name;
+    INFO(instance);
     const Problem pb = problem(name, h, v);
     Found f = search(pb);
     CHECK(f.stats.complete);
@@ -94,7 +95,8 @@ TEST_CASE("search: every solution written is a valid mesh (instances with many s
 TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, precedence forms") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x2x1.mesh", 8, 8},
                             std::tuple{"pyramid.mesh", 200, 5}}) {
-    INFO("instance: " << name);
+    const std::string instance = name;
+    INFO(instance);
     if (sanitized && std::string(name) == "block_2x2x1.mesh") continue;
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
@@ -129,7 +131,8 @@ TEST_CASE("search: the split parallel search finds the same meshes for any split
   // tree differently; each must find every mesh exactly once.
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x1x1.mesh", 8, 12},
                             std::tuple{"pyramid.mesh", 200, 4}}) {
-    INFO("instance: " << name);
+    const std::string instance = name;
+    INFO(instance);
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
@@ -151,7 +154,8 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
   // A mesh with k interior vertices has V!/(V-k)! labellings among V labels.
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 8, 4}, std::tuple{"block_2x1x1.mesh", 8, 6},
                             std::tuple{"block_2x1x1.mesh", 6, 4}}) {
-    INFO("instance: " << name);
+    const std::string instance = name;
+    INFO(instance);
     const Problem pb = problem(name, h, v);
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
@@ -173,7 +177,8 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
 TEST_CASE("search: every front heuristic finds the same meshes") {
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 6, 5}, std::tuple{"block_2x1x1.mesh", 8, 8},
                             std::tuple{"cube.mesh", 7, 8}, std::tuple{"block_3x1x1.mesh", 12, 4}}) {
-    INFO("instance: " << name);
+    const std::string instance = name;
+    INFO(instance);
     if (sanitized && h == 12) continue;
     const Problem pb = problem(name, h, v);
     std::set<Canon> ref;
