@@ -2,7 +2,7 @@
 """Exhaust a boundary level by level with `hexcp search` and record the statistics.
 
   bench/search_levels.py HEXCP BOUNDARY --by interior|hexes --from A --to B
-                         [--threads 1,2] [--cap SECONDS] [--csv OUT] [-- EXTRA hexcp args]
+                         [--threads 1,2] [--cap SECONDS] [--csv OUT] [-- EXTRA hexcp flags]
 
 --by interior: -H --hexes-limit (default 200), -V = level.
 --by hexes:    -H = level, -V --interior-limit (default 8 * level, not binding).
@@ -22,8 +22,10 @@ def main():
     ap.add_argument("--hexes-limit", type=int, default=200)
     ap.add_argument("--interior-limit", type=int, default=0)
     ap.add_argument("--csv", default="")
-    ap.add_argument("extra", nargs="*")
-    a = ap.parse_args()
+    argv = sys.argv[1:]
+    extra = argv[argv.index("--") + 1:] if "--" in argv else []
+    a = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    a.extra = extra
     rows = []
     fields = ["boundary", "by", "level", "threads", "solutions", "complete", "nodes", "failures",
               "max_depth", "time_s", "slots", "rules", "extra"]

@@ -25,3 +25,8 @@ foreach(ex pyramid_lower_bound spindle_lower_bound)
   set_tests_properties(example.${ex} PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "proven here: no mesh with at most 5 interior vertices, none with at most 6 hexahedra")
 endforeach()
+
+# The benchmark harness, in a smoke mode (the cube, two levels).
+add_test(NAME bench.smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/search_levels.py
+         $<TARGET_FILE:hexcp> ${PROJECT_SOURCE_DIR}/examples/data/cube.mesh --by hexes --from 1 --to 2 --cap 10)
+set_tests_properties(bench.smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "cube.mesh,hexes,1,1,1,True")
