@@ -31,10 +31,36 @@ endif()
 
 # The layers, each a library that depends only on those below it:
 #   mesh  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+# Regina (Debian: regina-normal-dev) decides whether a mesh is a ball; without
+# it the build still works and says it cannot decide.
+option(HEXCP_REGINA "Use Regina to recognise 3-balls, if found" ON)
+set(HEXCP_HAVE_REGINA OFF)
+if(HEXCP_REGINA)
+  find_path(REGINA_INCLUDE_DIR triangulation/dim3.h PATH_SUFFIXES regina-normal)
+  find_library(REGINA_ENGINE_LIBRARY regina-engine)
+  find_library(GMP_LIBRARY gmp)
+  find_library(GMPXX_LIBRARY gmpxx)
+  if(REGINA_INCLUDE_DIR AND REGINA_ENGINE_LIBRARY AND GMP_LIBRARY AND GMPXX_LIBRARY)
+    set(HEXCP_HAVE_REGINA ON)
+  endif()
+endif()
+message(STATUS "hexcp: Regina ball recognition: ${HEXCP_HAVE_REGINA}")
+
 file(GLOB HEXCP_MESH_SOURCES CONFIGURE_DEPENDS mesh/*.cpp)
+list(REMOVE_ITEM HEXCP_MESH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh/ball_test_regina.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/mesh/ball_test_none.cpp)
+if(HEXCP_HAVE_REGINA)
+  list(APPEND HEXCP_MESH_SOURCES mesh/ball_test_regina.cpp)
+else()
+  list(APPEND HEXCP_MESH_SOURCES mesh/ball_test_none.cpp)
+endif()
 add_library(hexcp_mesh STATIC ${HEXCP_MESH_SOURCES})
 target_include_directories(hexcp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexcp_mesh PUBLIC Eigen3::Eigen)
+if(HEXCP_HAVE_REGINA)
+  target_include_directories(hexcp_mesh SYSTEM PRIVATE ${REGINA_INCLUDE_DIR})
+  target_link_libraries(hexcp_mesh PRIVATE ${REGINA_ENGINE_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+endif()
 
 file(GLOB HEXCP_RULES_SOURCES CONFIGURE_DEPENDS propagators/*.cpp branchers/*.cpp symmetry/*.cpp)
 add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})

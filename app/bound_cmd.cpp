@@ -11,6 +11,7 @@
 #include "mesh/hex_mesh.hpp"
 #include "mesh/io.hpp"
 #include "mesh/placement.hpp"
+#include "mesh/ball_test.hpp"
 #include "mesh/topology.hpp"
 
 namespace hexcp::app {
@@ -56,11 +57,11 @@ int cmd_bound(const std::vector<std::string>& args) {
   if (!read_rule_options(vm, "bound", &mo) || !read_engine_options(vm, "bound", &so))
     return exit_usage;
   // Each mesh found is tested for being a ball (the invariants are
-  // necessary, not sufficient: thesis 4.1.4). Shown a ball (by shelling):
-  // the level is the minimum. Shown not a ball (not bipartite, an odd
-  // 2-cycle, Euler characteristic not 1): counted, and the search goes on.
-  // Neither: this build has no 3-manifold recogniser, so the bound stops
-  // and says it cannot decide.
+  // necessary, not sufficient: thesis 4.1.4). Shown a ball (by shelling,
+  // or by Regina): the level is the minimum. Shown not a ball (by Regina,
+  // or: not bipartite, an odd 2-cycle, Euler characteristic not 1):
+  // counted, kept on disk with -o, and the search goes on. Neither (a
+  // build without Regina): the bound stops and says it cannot decide.
 
   QuadMesh boundary;
   try {
@@ -82,7 +83,7 @@ int cmd_bound(const std::vector<std::string>& args) {
 
   const char* one = by_interior ? "interior vertex" : "hexahedron";
   const char* what = by_interior ? "interior vertices" : "hexahedra";
-  int proven = -1, undecided = -1, minimum = -1;
+  int proven = -1, undecided = -1, minimum = -1, upper = -1;
   bool interrupted = false;
   InterruptGuard guard;
   for (int level = from; level <= to; ++level) {
@@ -107,6 +108,19 @@ int cmd_bound(const std::vector<std::string>& args) {
     int found_interior = 0;
     std::uint64_t non_balls = 0;
     enum { None, Ball, Undecided } verdict = None;
+    // A mesh shown not to be a ball is kept on disk (with -o) for study.
+    auto keep_non_ball = [&](const std::vector<Hex>& h, int nv) {
+      if (out_dir.empty()) return;
+      const std::string path = (std::filesystem::path(out_dir) /
+                                ("level-" + std::to_string(level) + "-non-ball-" +
+                                 std::to_string(non_balls) + ".mesh"))
+                                   .string();
+      try {
+        write_mesh(path, solution_mesh(pb->boundary().points(), pb->boundary().quads(), h, nv));
+      } catch (const std::exception& e) {
+        std::cerr << "hexcp bound: " << e.what() << "\n";
+      }
+    };
     SearchStats st = run_search(
         *pb, mo, so,
         [&](std::uint64_t, const std::vector<Hex>& h, int interior) {
@@ -117,9 +131,21 @@ int cmd_bound(const std::vector<std::string>& args) {
             verdict = Ball;
             return false;
           }
+          switch (regina_is_ball(h, nv)) {
+            case BallAnswer::Ball:
+              verdict = Ball;
+              return false;
+            case BallAnswer::NotBall:
+              ++non_balls;
+              keep_non_ball(h, nv);
+              return true;
+            case BallAnswer::Unknown:
+              break;
+          }
           const TopologyReport t = check_topology(pb->boundary().quads(), h, nv);
           if (!t.bipartite || !t.even_2cycles || check_hex_mesh(pb->boundary(), h, nv).euler != 1) {
             ++non_balls;
+            keep_non_ball(h, nv);
             return true;
           }
           verdict = Undecided;
@@ -159,19 +185,28 @@ int cmd_bound(const std::vector<std::string>& args) {
       std::cout << j.dump() << std::endl;
     }
     if (verdict == Ball) {
-      minimum = level;
-      human << "the minimum is " << plural(level, one, what) << ": a mesh of the ball with "
-            << plural(found.size(), "hexahedron", "hexahedra") << " and "
-            << plural(found_interior, "interior vertex", "interior vertices")
-            << " (a ball: it shells)\n";
+      // Every level below this one is proven empty only if the run started
+      // at the smallest possible level.
+      const int size = by_interior ? found_interior : static_cast<int>(found.size());
+      upper = size;
+      if (from == (by_interior ? 0 : 1)) {
+        minimum = level;
+        human << "the minimum is " << plural(level, one, what) << ": ";
+      } else {
+        human << "the minimum is at most " << plural(size, one, what)
+              << " (levels below " << from << " were not searched): ";
+      }
+      human << "a mesh of the ball with " << plural(found.size(), "hexahedron", "hexahedra")
+            << " and " << plural(found_interior, "interior vertex", "interior vertices")
+            << " (shown a ball by shelling or by Regina)\n";
       break;
     }
     if (verdict == Undecided) {
       undecided = level;
       human << "  a combinatorial mesh with " << plural(found.size(), "hexahedron", "hexahedra")
             << " and " << plural(found_interior, "interior vertex", "interior vertices")
-            << " exists at this level; it passes the necessary tests for a ball but greedy "
-               "shelling does not show it is one, and this build has no 3-manifold recogniser: "
+            << " exists at this level; it passes the necessary tests for a ball but shelling "
+               "does not show it is one, and this build has no 3-manifold recogniser (Regina): "
                "the bound stops here, undecided\n";
       break;
     }
@@ -185,7 +220,7 @@ int cmd_bound(const std::vector<std::string>& args) {
     human << "proven: no hexahedral mesh with at most " << plural(proven, one, what) << "\n";
   if (json) {
     Json j;
-    j.num_or_null("minimum", minimum).str("by", by);
+    j.num_or_null("minimum", minimum).num_or_null("at_most", upper).str("by", by);
     if (proven >= 0) j.num("proven_none_up_to", proven);
     else j.null("proven_none_up_to");
     if (undecided >= 0) j.num("undecided_at", undecided);

@@ -32,7 +32,9 @@ shift $(($# > 0 ? 1 : 0))
 
 source "$root/scripts/deps.sh"
 # python3 reads the JSON output in tests/cli/*.sh.
-hexcp_ensure_deps python3
+# regina-normal-dev: Regina decides whether meshes found by `hexcp bound` are balls (the build
+# works without it; the tests then check that it says it cannot decide).
+hexcp_ensure_deps python3 regina-normal-dev
 
 start=$SECONDS
 
