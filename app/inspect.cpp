@@ -5,6 +5,7 @@
 #include "app/json.hpp"
 #include "app/options.hpp"
 #include "mesh/error.hpp"
+#include "mesh/ball_test.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "mesh/io.hpp"
 #include "mesh/problem.hpp"
@@ -219,18 +220,25 @@ int cmd_check(const std::vector<std::string>& args) {
   for (const auto& s : sols) {
     HexMeshReport r;
     TopologyReport t;
+    BallAnswer ball = BallAnswer::Unknown;
     std::string read_error;
     try {
       MeshData d = read_mesh(s);
       r = check_hex_mesh(b, d.hexes, static_cast<int>(d.points.size()));
       if (topology) t = check_topology(b.quads(), d.hexes, static_cast<int>(d.points.size()));
+      // A 3-ball? Only meaningful for a valid mesh (shelling, then Regina).
+      if (topology && r.valid)
+        ball = ball_by_shelling(d.hexes)
+                   ? BallAnswer::Ball
+                   : regina_is_ball(d.hexes, static_cast<int>(d.points.size()));
     } catch (const InputError& e) {
       read_error = e.what();
     }
     const bool ok = read_error.empty() && r.valid;
     // On a boundary of balls both invariants are necessary: a mesh that
     // fails one is a mesh of another 3-manifold.
-    const bool topo_ok = !topology || !read_error.empty() || (t.bipartite && t.even_2cycles);
+    const bool topo_ok = !topology || !read_error.empty() ||
+                         (t.bipartite && t.even_2cycles && ball != BallAnswer::NotBall);
     if (!ok || (!topo_ok && b.bounds_balls())) ++bad;
     if (!read_error.empty()) ++unreadable;
     auto topology_line = [&] {
@@ -243,6 +251,10 @@ int cmd_check(const std::vector<std::string>& args) {
                       " (" + std::to_string(t.quads) + " quads, 2-cycle space of dimension " +
                       std::to_string(t.cycle_rank) + ")";
       if (!topo_ok && b.bounds_balls()) l += ": NOT A MESH OF A BALL";
+      l += std::string("; a 3-ball: ") +
+           (ball == BallAnswer::Ball      ? "yes"
+            : ball == BallAnswer::NotBall ? "NO"
+                                          : "cannot tell (no Regina in this build)");
       return l;
     };
     if (json) {
@@ -264,7 +276,10 @@ int cmd_check(const std::vector<std::string>& args) {
               .boolean("even_2cycles", t.even_2cycles)
               .num("odd_2cycle_quads", t.odd_cycle_quads)
               .num("z2_cycle_rank", t.cycle_rank)
-              .boolean("topology_ok", topo_ok);
+              .boolean("topology_ok", topo_ok)
+              .raw("ball", ball == BallAnswer::Ball      ? "true"
+                           : ball == BallAnswer::NotBall ? "false"
+                                                         : "null");
       }
       std::cout << j.dump() << "\n";
     } else if (!read_error.empty()) {
