@@ -137,6 +137,8 @@ int cmd_search(const std::vector<std::string>& args) {
         .num_or_null("min_interior_vertices_found", st.min_interior_vertices_found)
         .num("slots", st.slots)
         .str("front", st.rules.front)
+        .str("vertex_order", st.rules.vertex_order)
+        .str("value_order", st.rules.value_order)
         .strs("rules", st.rules.names())
         .boolean("interrupted", st.interrupted);
     std::cout << j.dump() << std::endl;

@@ -19,6 +19,16 @@ extern "C" void on_signal(int sig) {
   std::signal(sig, SIG_DFL);  // a second signal ends the process at once
 }
 
+template <class T>
+std::string names_of(const std::vector<const T*>& all) {
+  std::string s;
+  for (auto* x : all) {
+    if (!s.empty()) s += '|';
+    s += x->name();
+  }
+  return s;
+}
+
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
@@ -48,10 +58,10 @@ void add_rule_options(po::options_description& desc) {
       ("front heuristic: " + known + " (default " + branch::front_heuristics().front()->name() +
        ")")
           .c_str())(
-      "vertex-order", po::value<std::string>()->default_value("min-domain"),
-      "free vertex to branch on: min-domain|in-order")(
-      "value-order", po::value<std::string>()->default_value("increasing"),
-      "order of candidate labels: increasing|decreasing")(
+      "vertex-order", po::value<std::string>()->default_value(branch::vertex_orders().front()->name()),
+      ("free vertex to branch on: " + names_of(branch::vertex_orders())).c_str())(
+      "value-order", po::value<std::string>()->default_value(branch::value_orders().front()->name()),
+      ("order of candidate labels: " + names_of(branch::value_orders())).c_str())(
       "precedence", po::value<std::string>()->default_value("builtin"),
       "interior-label symmetry breaking: builtin (in the brancher)|gecode (precede())|none")(
       "no-front-bound", "do not fail when the slots left cannot close the front")(
@@ -115,14 +125,12 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   } else {
     return bad("--precedence must be builtin, gecode or none");
   }
-  const std::string vorder = vm["vertex-order"].as<std::string>();
-  if (vorder == "min-domain") mo->vertex_order = branch::VertexOrder::MinDomain;
-  else if (vorder == "in-order") mo->vertex_order = branch::VertexOrder::InOrder;
-  else return bad("--vertex-order must be min-domain or in-order");
-  const std::string valorder = vm["value-order"].as<std::string>();
-  if (valorder == "increasing") mo->value_order = branch::ValueOrder::Increasing;
-  else if (valorder == "decreasing") mo->value_order = branch::ValueOrder::Decreasing;
-  else return bad("--value-order must be increasing or decreasing");
+  mo->vertex_order = vm["vertex-order"].as<std::string>();
+  mo->value_order = vm["value-order"].as<std::string>();
+  if (!branch::find_vertex_order(mo->vertex_order))
+    return bad("unknown --vertex-order '" + mo->vertex_order + "'");
+  if (!branch::find_value_order(mo->value_order))
+    return bad("unknown --value-order '" + mo->value_order + "'");
   return true;
 }
 

@@ -73,6 +73,8 @@ class FrontBrancher : public Brancher {
       : Brancher(home), pb_(&pb), opt_(opt), slots_(x.size() / 8), done_(0),
         rel_(nullptr), next_fresh_(pb.nb()), broken_(false) {
     if (!opt_.heuristic) opt_.heuristic = front_heuristics().front();
+    if (!opt_.vertex_order) opt_.vertex_order = vertex_orders().front();
+    if (!opt_.value_order) opt_.value_order = value_orders().front();
     x_ = prop::raw_alloc<Int::IntView>(home, x.size());
     for (int i = 0; i < x.size(); ++i) x_[i] = Int::IntView(x[i]);
     front_ = prop::boundary_quad_table(home, pb, slots_);
@@ -145,27 +147,16 @@ class FrontBrancher : public Brancher {
 
   const Choice* vertex_choice() const {
     sym::FreshLabels fresh(next_fresh_);
-    int pos = -1;
-    unsigned best = UINT_MAX;
-    for (int i = 0; i < 8; ++i) {
-      if (x_[i].assigned()) {
-        fresh.use(x_[i].val());
-        continue;
-      }
-      if (opt_.vertex_order == VertexOrder::InOrder) {
-        if (pos < 0) pos = i;
-      } else if (x_[i].size() < best) {
-        best = x_[i].size();
-        pos = i;
-      }
-    }
+    for (int i = 0; i < 8; ++i)
+      if (x_[i].assigned()) fresh.use(x_[i].val());
+    const int pos = opt_.vertex_order->select(x_);
     auto* c = new FrontChoice(*this, FrontChoice::Vertex, 1);
     c->slot = done_;
     c->pos = pos;
     for (Int::ViewValues<Int::IntView> v(x_[pos]); v(); ++v)
       if (!opt_.builtin_precedence || v.val() < pb_->nb() || fresh.offer(v.val()))
         c->values.push_back(v.val());
-    if (opt_.value_order == ValueOrder::Decreasing) std::reverse(c->values.begin(), c->values.end());
+    opt_.value_order->order(c->values);
     if (c->values.empty()) {
       // Cannot happen while every rule treats unused labels alike; fail
       // rather than guess.

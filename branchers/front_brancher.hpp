@@ -30,12 +30,11 @@
 
 #include "branchers/front_heuristic.hpp"
 #include "branchers/solution_sink.hpp"
+#include "branchers/vertex_order.hpp"
 #include "mesh/problem.hpp"
 
 namespace hexcp::branch {
 
-enum class VertexOrder { MinDomain, InOrder };
-enum class ValueOrder { Increasing, Decreasing };
 
 struct FrontBrancherOptions {
   const FrontHeuristic* heuristic = nullptr;  ///< default: the first registered
@@ -43,8 +42,8 @@ struct FrontBrancherOptions {
   bool front_bound = true;         ///< fail when 6 * (slots left) < front size
   /// Fail when some front quad has a free vertex without candidates.
   bool front_lookahead = true;
-  VertexOrder vertex_order = VertexOrder::MinDomain;
-  ValueOrder value_order = ValueOrder::Increasing;
+  const VertexOrder* vertex_order = nullptr;  ///< default: the first registered
+  const ValueOrder* value_order = nullptr;    ///< default: the first registered
   SolutionSink* sink = nullptr;    ///< receives every solution (required)
 };
 

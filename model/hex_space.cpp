@@ -46,6 +46,12 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
     throw InputError("unknown front heuristic '" + opt.front + "' (known: " + known + ")");
   }
   r.front = h->name();
+  const branch::VertexOrder* vo = branch::find_vertex_order(opt.vertex_order);
+  if (!vo) throw InputError("unknown vertex order '" + opt.vertex_order + "'");
+  const branch::ValueOrder* va = branch::find_value_order(opt.value_order);
+  if (!va) throw InputError("unknown value order '" + opt.value_order + "'");
+  r.vertex_order = vo->name();
+  r.value_order = va->name();
   return r;
 }
 
@@ -70,8 +76,8 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   bo.builtin_precedence = rules.builtin_precedence;
   bo.front_bound = rules.front_bound;
   bo.front_lookahead = rules.front_lookahead;
-  bo.vertex_order = opt.vertex_order;
-  bo.value_order = opt.value_order;
+  bo.vertex_order = branch::find_vertex_order(rules.vertex_order);
+  bo.value_order = branch::find_value_order(rules.value_order);
   bo.sink = &sink;
   branch::front_brancher(*this, x, pb, bo);
 }

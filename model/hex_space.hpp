@@ -25,8 +25,9 @@ enum class Switch { Auto, On, Off };
 struct ModelOptions {
   /// Front heuristic by name (branchers/front_heuristic.hpp); "" = default.
   std::string front;
-  branch::VertexOrder vertex_order = branch::VertexOrder::MinDomain;
-  branch::ValueOrder value_order = branch::ValueOrder::Increasing;
+  /// Vertex and value orders by name (branchers/vertex_order.hpp); "" = default.
+  std::string vertex_order;
+  std::string value_order;
   /// Fail when the slots left cannot close the front (6 quads each).
   bool front_bound = true;
   /// Fail when a front quad has a free vertex without candidates.
@@ -58,7 +59,7 @@ struct RuleSet {
   bool bipartite = false;
   bool homology = false;
   bool forbidden_edges = false;
-  std::string front;
+  std::string front, vertex_order, value_order;
   std::vector<std::string> names() const;  ///< for reports: every rule on
 };
 

@@ -109,16 +109,16 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
       CHECK(canonical_set(f, pb.nb()) == ref_set);
     }
     ModelOptions mo;
-    mo.vertex_order = branch::VertexOrder::InOrder;
+    mo.vertex_order = "in-order";
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
     mo = {};
-    mo.value_order = branch::ValueOrder::Decreasing;
+    mo.value_order = "decreasing";
     CHECK(search(pb, mo, 2, false).stats.solutions == ref.stats.solutions);
     mo = {};
     mo.builtin_precedence = false;
     mo.gecode_precede = true;
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
-    mo.vertex_order = branch::VertexOrder::InOrder;
+    mo.vertex_order = "in-order";
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
     mo = {};
     mo.front_lookahead = false;
