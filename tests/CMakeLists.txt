@@ -30,3 +30,5 @@ endforeach()
 add_test(NAME bench.smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/search_levels.py
          $<TARGET_FILE:hexcp> ${PROJECT_SOURCE_DIR}/examples/data/cube.mesh --by hexes --from 1 --to 2 --cap 10)
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "cube.mesh,hexes,1,1,1,True")
+add_test(NAME bench.suite_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/suite.py $<TARGET_FILE:hexcp> --smoke --cap 30)
+set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all strategies that finished agree")
