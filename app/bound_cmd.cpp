@@ -71,15 +71,7 @@ int cmd_bound(const std::vector<std::string>& args) {
     std::cerr << "hexcp bound: " << e.what() << "\n";
     return exit_usage;
   }
-  if (!out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) {
-      std::cerr << "hexcp bound: " << out_dir << ": cannot create directory: " << ec.message()
-                << "\n";
-      return 1;
-    }
-  }
+  if (!make_output_dir(out_dir, "bound")) return 1;
 
   const char* one = by_interior ? "interior vertex" : "hexahedron";
   const char* what = by_interior ? "interior vertices" : "hexahedra";

@@ -71,15 +71,7 @@ int cmd_search(const std::vector<std::string>& args) {
   warn_unsound_rules(*pb, mo, "search");
   for (auto& o : pb->obstructions())
     std::cerr << "hexcp search: " << file << ": no mesh exists: " << o << "\n";
-  if (!out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out_dir, ec);
-    if (ec) {
-      std::cerr << "hexcp search: " << out_dir << ": cannot create directory: " << ec.message()
-                << "\n";
-      return 1;
-    }
-  }
+  if (!make_output_dir(out_dir, "search")) return 1;
 
   std::string write_error;
   const bool vtk = vm.count("vtk") > 0;

@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <tuple>
 
@@ -180,6 +181,16 @@ void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::st
                   << ": unsound when H2(domain; Z2) != 0 (see hexcp info)\n";
         break;
       }
+}
+
+bool make_output_dir(const std::string& dir, const std::string& cmd) {
+  if (dir.empty()) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    std::cerr << "hexcp " << cmd << ": " << dir << ": cannot create directory: " << ec.message()
+              << "\n";
+  return !ec;
 }
 
 void print_progress(const Progress& p) {

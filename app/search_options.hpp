@@ -41,6 +41,10 @@ class InterruptGuard {
   static int status();
 };
 
+/// Creates `dir` (and its parents) unless it is empty; prints
+/// "hexcp CMD: ..." and returns false if that fails.
+bool make_output_dir(const std::string& dir, const std::string& cmd);
+
 /// The progress line on stderr.
 void print_progress(const Progress& p);
 

@@ -131,8 +131,7 @@ class FrontBrancher : public Brancher {
       scores.assign(front_.size(), -1);
       for (int q = 0; q < front_.size(); ++q) {
         if (!front_.is_open(q)) continue;
-        auto c = glue_candidates(s, q);
-        scores[q] = *std::min_element(c.begin(), c.end());
+        scores[q] = fewest_candidates(s, q);
         if (scores[q] == 0) return new FrontChoice(*this, FrontChoice::Fail, 1);
       }
       s.min_candidates = scores.data();

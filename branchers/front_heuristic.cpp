@@ -53,6 +53,12 @@ std::array<int, 4> glue_candidates(const FrontState& s, int q) {
   return out;
 }
 
+int fewest_candidates(const FrontState& s, int q) {
+  if (s.min_candidates) return s.min_candidates[q];
+  const auto c = glue_candidates(s, q);
+  return *std::min_element(c.begin(), c.end());
+}
+
 namespace {
 
 class First : public FrontHeuristic {
@@ -91,13 +97,7 @@ class Fewest : public FrontHeuristic {
     int best = -1, best_score = INT_MAX;
     for (int q = 0; q < s.front.size(); ++q) {
       if (!s.front.is_open(q)) continue;
-      int score;
-      if (s.min_candidates) {
-        score = s.min_candidates[q];
-      } else {
-        auto c = glue_candidates(s, q);
-        score = *std::min_element(c.begin(), c.end());
-      }
+      const int score = fewest_candidates(s, q);
       if (score < best_score) {
         best = q;
         best_score = score;
@@ -123,13 +123,7 @@ class FewestNewest : public FrontHeuristic {
     int best = -1, best_score = INT_MAX;
     for (int q = s.front.size() - 1; q >= 0; --q) {
       if (!s.front.is_open(q)) continue;
-      int score;
-      if (s.min_candidates) {
-        score = s.min_candidates[q];
-      } else {
-        auto c = glue_candidates(s, q);
-        score = *std::min_element(c.begin(), c.end());
-      }
+      const int score = fewest_candidates(s, q);
       if (score < best_score) {
         best = q;
         best_score = score;

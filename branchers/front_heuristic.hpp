@@ -48,5 +48,7 @@ const FrontHeuristic* find_front_heuristic(const std::string& name);
 /// open quad q (existing labels and one fresh one, minus those the pair
 /// relations rule out), as used by "fewest".
 std::array<int, 4> glue_candidates(const FrontState& s, int q);
+/// The smallest of glue_candidates(s, q) (s.min_candidates[q] when given).
+int fewest_candidates(const FrontState& s, int q);
 
 }  // namespace hexcp::branch
