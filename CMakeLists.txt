@@ -70,13 +70,38 @@ file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
 target_link_libraries(hexcp_model PUBLIC hexcp_rules)
 
+# MPI (Debian: libboost-mpi-dev, openmpi-bin) runs the decomposed search over
+# several processes (hexcp search --mpi); without it the build still works
+# and --mpi says it is off.
+option(HEXCP_MPI "Build the MPI search, if Boost.MPI and MPI are found" ON)
+set(HEXCP_HAVE_MPI OFF)
+if(HEXCP_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  find_package(boost_mpi 1.74 CONFIG QUIET)
+  if(MPI_CXX_FOUND AND boost_mpi_FOUND)
+    set(HEXCP_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "hexcp: MPI search: ${HEXCP_HAVE_MPI}")
+
 file(GLOB HEXCP_SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
+list(REMOVE_ITEM HEXCP_SEARCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_search.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_none.cpp)
+if(HEXCP_HAVE_MPI)
+  list(APPEND HEXCP_SEARCH_SOURCES search/mpi_search.cpp)
+else()
+  list(APPEND HEXCP_SEARCH_SOURCES search/mpi_none.cpp)
+endif()
 add_library(hexcp_search STATIC ${HEXCP_SEARCH_SOURCES})
 target_link_libraries(hexcp_search PUBLIC hexcp_model)
+if(HEXCP_HAVE_MPI)
+  target_link_libraries(hexcp_search PRIVATE Boost::mpi MPI::MPI_CXX)
+endif()
 
 file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(hexcp ${HEXCP_APP_SOURCES})
 target_link_libraries(hexcp PRIVATE hexcp_search Boost::program_options)
+target_compile_definitions(hexcp PRIVATE HEXCP_VERSION="${PROJECT_VERSION}")
 
 file(GLOB HEXCP_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
 foreach(src IN LISTS HEXCP_EXAMPLES)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "search/driver.hpp"
 
 namespace {
 
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
     return args.empty() ? hexcp::app::exit_usage : 0;
   }
   if (args[0] == "--version") {
-    std::cout << "hexcp 0.1.0\n";
+    std::cout << "hexcp " << HEXCP_VERSION << "\n"
+              << "MPI search (search --mpi): " << (hexcp::mpi_available() ? "on" : "off") << "\n";
     return 0;
   }
   const std::string cmd = args[0];

@@ -194,10 +194,22 @@ bool make_output_dir(const std::string& dir, const std::string& cmd) {
 }
 
 void print_progress(const Progress& p) {
-  std::fprintf(stderr, "[%8.1fs] %llu nodes (%.0f/s), %llu failures, %llu solutions\n", p.time_s,
+  std::string sub;
+  if (p.subproblems > 0) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, ", subproblems %llu/%llu",
+                  static_cast<unsigned long long>(p.subproblems_done),
+                  static_cast<unsigned long long>(p.subproblems));
+    sub = buf;
+    if (p.eta_s >= 0) {
+      std::snprintf(buf, sizeof buf, ", about %.0f s left", p.eta_s);
+      sub += buf;
+    }
+  }
+  std::fprintf(stderr, "[%8.1fs] %llu nodes (%.0f/s), %llu failures, %llu solutions%s\n", p.time_s,
                static_cast<unsigned long long>(p.nodes), p.time_s > 0 ? p.nodes / p.time_s : 0.0,
                static_cast<unsigned long long>(p.failures),
-               static_cast<unsigned long long>(p.solutions));
+               static_cast<unsigned long long>(p.solutions), sub.c_str());
 }
 
 }  // namespace hexcp::app

@@ -1,5 +1,8 @@
 // hexcp — search: the driver.
 #include "search/driver.hpp"
+#include "search/decompose.hpp"
+#include "search/decomposed.hpp"
+#include "search/engine_parts.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -13,105 +16,9 @@ namespace hexcp {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-class Collector : public branch::SolutionSink {
- public:
-  Collector(std::uint64_t limit, const SolutionCallback& cb) : limit_(limit), cb_(cb) {}
-
-  void found(const std::vector<Hex>& hexes, int interior) override {
-    std::lock_guard<std::mutex> lock(m_);
-    if (limit_ && count_ >= limit_) return;
-    const std::uint64_t index = ++count_;
-    const int h = static_cast<int>(hexes.size());
-    if (min_hexes_ < 0 || h < min_hexes_) min_hexes_ = h;
-    if (min_interior_ < 0 || interior < min_interior_) min_interior_ = interior;
-    published_.store(index, std::memory_order_relaxed);
-    if (cb_ && !cb_(index, hexes, interior)) stop_.store(true);
-    if (limit_ && count_ >= limit_) stop_.store(true);
-  }
-
-  std::uint64_t count() const { return published_.load(std::memory_order_relaxed); }
-  bool wants_stop() const { return stop_.load(std::memory_order_relaxed); }
-  int min_hexes() const { return min_hexes_; }
-  int min_interior() const { return min_interior_; }
-
- private:
-  std::mutex m_;
-  std::uint64_t limit_;
-  const SolutionCallback& cb_;
-  std::uint64_t count_ = 0;
-  std::atomic<std::uint64_t> published_{0};
-  std::atomic<bool> stop_{false};
-  int min_hexes_ = -1, min_interior_ = -1;
-};
-
-/// Stops on interrupt, solution limit or time; records per-worker node and
-/// failure counts for progress reports. Called concurrently by workers.
-class DriverStop : public Gecode::Search::Stop {
- public:
-  static constexpr int max_workers = 256;
-  DriverStop(const SearchOptions& o, const Collector& c) : opt_(o), col_(c), start_(Clock::now()) {}
-
-  bool stop(const Gecode::Search::Statistics& s, const Gecode::Search::Options&) override {
-    const int slot = this->slot();
-    w_[slot].nodes.store(s.node, std::memory_order_relaxed);
-    w_[slot].fails.store(s.fail, std::memory_order_relaxed);
-    if (col_.wants_stop()) return true;
-    if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) {
-      interrupted_.store(true);
-      return true;
-    }
-    if (opt_.time_limit_s > 0 && (++w_[slot].calls & 1023) == 0 &&
-        std::chrono::duration<double>(Clock::now() - start_).count() > opt_.time_limit_s)
-      return true;
-    return false;
-  }
-  /// A sequential engine on this thread has finished: keep its counts.
-  void retire(const Gecode::Search::Statistics& s) {
-    done_nodes_.fetch_add(s.node, std::memory_order_relaxed);
-    done_fails_.fetch_add(s.fail, std::memory_order_relaxed);
-    w_[slot()].nodes.store(0, std::memory_order_relaxed);
-    w_[slot()].fails.store(0, std::memory_order_relaxed);
-  }
-  std::uint64_t nodes() const {
-    std::uint64_t n = done_nodes_.load(std::memory_order_relaxed);
-    for (auto& x : w_) n += x.nodes.load(std::memory_order_relaxed);
-    return n;
-  }
-  std::uint64_t fails() const {
-    std::uint64_t n = done_fails_.load(std::memory_order_relaxed);
-    for (auto& x : w_) n += x.fails.load(std::memory_order_relaxed);
-    return n;
-  }
-  bool interrupted() const { return interrupted_.load(); }
-
- private:
-  /// This thread's counter slot.
-  int slot() {
-    thread_local int slot = -1;
-    thread_local const DriverStop* owner = nullptr;
-    if (owner != this) {
-      owner = this;
-      slot = next_slot_.fetch_add(1) % max_workers;
-    }
-    return slot;
-  }
-
- private:
-  /// One cache line per worker: every node writes its worker's line.
-  struct alignas(64) PerWorker {
-    std::atomic<std::uint64_t> nodes{0}, fails{0};
-    std::uint64_t calls = 0;
-  };
-  const SearchOptions& opt_;
-  const Collector& col_;
-  Clock::time_point start_;
-  std::atomic<int> next_slot_{0};
-  PerWorker w_[max_workers];
-  std::atomic<bool> interrupted_{false};
-  std::atomic<std::uint64_t> done_nodes_{0}, done_fails_{0};
-};
+using detail::Clock;
+using detail::Collector;
+using detail::DriverStop;
 
 struct SplitResult {
   Gecode::Search::Statistics stats;
@@ -126,34 +33,17 @@ struct SplitResult {
 SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, unsigned threads,
                          unsigned split, DriverStop& stop) {
   SplitResult res;
+  const std::size_t target = static_cast<std::size_t>(std::max(1u, split)) * threads;
+  detail::Expansion ex = detail::expand(root, target, false, [&](const Gecode::Search::Statistics& s) {
+    return stop.stop(s, base);
+  });
+  res.stats = ex.stats;
   struct Item {
     Gecode::Space* space;
     unsigned long depth;
   };
-  std::deque<Item> open{{root, 0}};
-  const std::size_t target = static_cast<std::size_t>(std::max(1u, split)) * threads;
-  // Breadth-first expansion (sequential).
-  std::size_t expanded = 0;
-  while (!open.empty() && open.size() < target) {
-    Item it = open.front();
-    open.pop_front();
-    ++res.stats.node;
-    res.stats.depth = std::max(res.stats.depth, it.depth);
-    if (it.space->status() != Gecode::SS_BRANCH) {  // failed (solutions fail too)
-      ++res.stats.fail;
-      delete it.space;
-      continue;
-    }
-    const Gecode::Choice* ch = it.space->choice();
-    const unsigned alts = ch->alternatives();
-    for (unsigned a = 0; a < alts; ++a) {
-      Gecode::Space* c = a + 1 < alts ? it.space->clone() : it.space;
-      c->commit(*ch, a);
-      open.push_back({c, it.depth + 1});
-    }
-    delete ch;
-    if (++expanded % 1024 == 0 && stop.stop(res.stats, base)) break;
-  }
+  std::deque<Item> open;
+  for (auto& n : ex.open) open.push_back({n.space, n.path.depth});
   // Solve the subproblems.
   std::mutex m;
   std::atomic<bool> halted{false};
@@ -176,7 +66,7 @@ SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, un
         while (HexSpace* sol = engine.next()) delete sol;
         const Gecode::Search::Statistics es = engine.statistics();
         stop.retire(es);
-        mine.node += es.node;
+        mine.node += detail::engine_nodes(es);
         mine.fail += es.fail;
         mine.propagate += es.propagate;
         mine.depth = std::max(mine.depth, it.depth + es.depth);
@@ -198,12 +88,19 @@ SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, un
 
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  if (opt.mpi || !opt.work_dir.empty()) {
+    SearchStats st = opt.mpi ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
+                             : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
+    st.rules = resolve_rules(pb, model);
+    st.slots = pb.slots();
+    return st;
+  }
   SearchStats st;
   st.rules = resolve_rules(pb, model);
   st.slots = pb.slots();
   const auto start = Clock::now();
   Collector col(opt.limit, on_solution);
-  DriverStop stop(opt, col);
+  DriverStop stop(opt, col.halt());
 
   auto* root = new HexSpace(pb, model, col);
   Gecode::Search::Options so;
@@ -223,8 +120,12 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
       std::unique_lock<std::mutex> lock(pm);
       while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
                            [&] { return finished; })) {
-        on_progress({stop.nodes(), stop.fails(), col.count(),
-                     std::chrono::duration<double>(Clock::now() - start).count()});
+        Progress p;
+        p.nodes = stop.nodes();
+        p.failures = stop.fails();
+        p.solutions = col.count();
+        p.time_s = detail::seconds_since(start);
+        on_progress(p);
       }
     });
   }

@@ -1,4 +1,6 @@
-// hexcp — search: runs the model with Gecode's (parallel) DFS.
+// hexcp — search: runs the model: Gecode's DFS (one thread), the split
+// parallel search (several threads), the decomposed search with a journal
+// (resumable) and its MPI version.
 //
 // Solutions are handed to a thread-safe collector from inside the search
 // (the front brancher's solution choice), counted in 64 bits, and passed to
@@ -43,6 +45,17 @@ struct SearchOptions {
   /// Progress every this many seconds (0 = never), to the progress callback.
   double progress_every_s = 0;
   const std::atomic<bool>* interrupt = nullptr;  ///< set by a signal handler
+  /// The decomposed search with a journal (thesis 4.1.3; search/journal.hpp):
+  /// the tree is split into at least split * threads subproblems (split *
+  /// workers under MPI), each solved by a sequential DFS and recorded when
+  /// finished. A search given a directory that already holds a plan resumes
+  /// it: finished subproblems are not redone. Empty: no journal.
+  std::string work_dir;
+  /// The job's fingerprint, stored in the plan and checked on resuming.
+  std::string fingerprint;
+  /// The decomposed search over MPI: rank 0 is the master (plan, journal,
+  /// solutions), the other ranks solve subproblems. Needs a build with MPI.
+  bool mpi = false;
 };
 
 struct SearchStats {
@@ -59,11 +72,21 @@ struct SearchStats {
   int min_interior_vertices_found = -1;
   int slots = 0;                        ///< hexahedron slots of the model
   RuleSet rules;
+  // The decomposed search (work_dir or mpi):
+  std::uint64_t subproblems = 0;          ///< the plan's size (0: not decomposed)
+  std::uint64_t subproblems_done = 0;     ///< finished, in this run and earlier ones
+  std::uint64_t subproblems_resumed = 0;  ///< finished by earlier runs
+  bool plan_resumed = false;              ///< the plan was read, not made
+  std::vector<std::string> warnings;      ///< e.g. damaged journal records dropped
+  unsigned ranks = 0;                     ///< MPI: the number of processes
+  bool mpi_worker = false;                ///< MPI: this process was a worker; report nothing
 };
 
 struct Progress {
-  std::uint64_t nodes, failures, solutions;
-  double time_s;
+  std::uint64_t nodes = 0, failures = 0, solutions = 0;
+  double time_s = 0;
+  std::uint64_t subproblems_done = 0, subproblems = 0;  ///< decomposed search (else 0)
+  double eta_s = -1;  ///< decomposed search: estimated time left (-1: unknown)
 };
 
 /// Called for every solution, under the collector's lock (so it may write
@@ -72,8 +95,14 @@ using SolutionCallback = std::function<bool(std::uint64_t index, const std::vect
                                             int interior)>;
 using ProgressCallback = std::function<void(const Progress&)>;
 
+/// Runs the search; throws std::runtime_error if a work directory's files
+/// cannot be used (the message names the file), or MPI is asked for in a
+/// build without it.
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution = {},
                        const ProgressCallback& on_progress = {});
+
+/// Whether this build has the MPI engine (SearchOptions::mpi).
+bool mpi_available();
 
 }  // namespace hexcp

@@ -1,0 +1,118 @@
+// hexcp — the command: the job of a resumable search.
+#include "app/job.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/crc.hpp>
+
+#include "mesh/io.hpp"
+
+namespace hexcp::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string crc_hex(const std::string& bytes) {
+  boost::crc_32_type c;
+  c.process_bytes(bytes.data(), bytes.size());
+  std::ostringstream s;
+  s << std::hex << std::setw(8) << std::setfill('0') << c.checksum();
+  return s.str();
+}
+
+std::string slurp(const std::string& file) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) throw std::runtime_error(file + ": cannot read");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string job_file(const std::string& dir) { return (fs::path(dir) / "job").string(); }
+
+}  // namespace
+
+bool is_run_option(const std::string& name) {
+  static const std::set<std::string> run = {"threads",  "parallel",      "time-limit",
+                                            "progress", "copy-distance", "adaptive-distance",
+                                            "json",     "quiet",         "mpi",
+                                            "work-dir", "resume",        "help"};
+  return run.count(name) > 0;
+}
+
+bool has_job(const std::string& dir) { return fs::exists(job_file(dir)); }
+
+Job create_job(const std::string& dir, const po::parsed_options& parsed, const std::string& boundary) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
+  const std::string ext = fs::path(boundary).extension().string();
+  const std::string copy_name = "boundary" + ext;
+  const std::string bytes = slurp(boundary);
+  write_atomically((fs::path(dir) / copy_name).string(), [&](std::ostream& o) { o << bytes; });
+  // The kept options, one canonical "--name value..." each; paths absolute.
+  std::vector<std::string> args;
+  for (const po::option& o : parsed.options) {
+    if (o.string_key.empty() || is_run_option(o.string_key)) continue;
+    if (o.string_key == "boundary") {
+      args.insert(args.begin(), copy_name);
+      continue;
+    }
+    args.push_back("--" + o.string_key);
+    for (const std::string& v : o.value)
+      args.push_back(o.string_key == "output" ? fs::absolute(v).string() : v);
+  }
+  std::ostringstream body;
+  body << "hexcp-job 1 " << HEXCP_VERSION << "\n";
+  for (const std::string& a : args) {
+    if (a.find('\n') != std::string::npos)
+      throw std::runtime_error("an argument with a line break cannot be kept in " + job_file(dir));
+    body << "arg " << a << "\n";
+  }
+  const std::string text = body.str();
+  write_atomically(job_file(dir), [&](std::ostream& o) { o << text << "crc " << crc_hex(text) << "\n"; });
+  return read_job(dir);
+}
+
+Job read_job(const std::string& dir) {
+  const std::string file = job_file(dir);
+  if (!fs::exists(file))
+    throw std::runtime_error(file + ": no job here (hexcp search BOUNDARY ... --work-dir " + dir +
+                             " starts one)");
+  const std::string all = slurp(file);
+  const auto last = all.rfind("crc ");
+  if (last == std::string::npos || (last > 0 && all[last - 1] != '\n') ||
+      all.substr(last) != "crc " + crc_hex(all.substr(0, last)) + "\n")
+    throw std::runtime_error(file + ": the job file is damaged (checksum mismatch)");
+  std::istringstream in(all.substr(0, last));
+  std::string line;
+  int lineno = 0;
+  Job job;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (lineno == 1) {
+      if (line.rfind("hexcp-job 1 ", 0) != 0)
+        throw std::runtime_error(file + ":1: not a hexcp job file");
+      if (line != std::string("hexcp-job 1 ") + HEXCP_VERSION)
+        throw std::runtime_error(file + ":1: the job was started by another hexcp version (" +
+                                 line.substr(12) + "; this is " + HEXCP_VERSION + ")");
+      continue;
+    }
+    if (line.rfind("arg ", 0) != 0)
+      throw std::runtime_error(file + ":" + std::to_string(lineno) + ": expected 'arg ...'");
+    job.args.push_back(line.substr(4));
+  }
+  if (job.args.empty()) throw std::runtime_error(file + ": the job has no boundary");
+  const std::string boundary = (fs::path(dir) / job.args[0]).string();
+  job.fingerprint = crc_hex(all) + crc_hex(slurp(boundary));
+  job.args[0] = boundary;
+  return job;
+}
+
+}  // namespace hexcp::app

@@ -1,0 +1,286 @@
+// hexcp — search: the decomposed search with a journal, on threads.
+#include "search/decomposed.hpp"
+
+#include <condition_variable>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+namespace hexcp::detail {
+
+namespace {
+
+thread_local std::vector<Solution>* t_target = nullptr;
+
+std::string in_dir(const std::string& dir, const char* name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+}  // namespace
+
+void SubproblemSink::found(const std::vector<Hex>& hexes, int interior) {
+  // Every engine of a decomposed search sets the target before it searches.
+  if (!t_target) throw std::logic_error("hexcp: a solution outside any subproblem");
+  t_target->push_back({hexes, interior});
+}
+
+void SubproblemSink::collect_into(std::vector<Solution>* target) { t_target = target; }
+
+Gecode::Search::Options subproblem_options(const SearchOptions& opt, DriverStop& stop) {
+  Gecode::Search::Options o;
+  o.threads = 1;
+  o.c_d = opt.copy_distance;
+  o.a_d = opt.adaptive_distance;
+  o.stop = &stop;
+  o.clone = false;
+  return o;
+}
+
+DecomposedJob::DecomposedJob(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
+                             const SolutionCallback& on_solution)
+    : pb_(pb), opt_(opt), cb_(on_solution) {
+  auto* root = new HexSpace(pb, model, sink_);
+  root_.reset(root);
+  std::vector<Solution> none;
+  SubproblemSink::collect_into(&none);
+  (void)root_->status();  // a failed root has no subproblems
+  SubproblemSink::collect_into(nullptr);
+}
+
+DecomposedJob::~DecomposedJob() = default;
+
+bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
+  const std::string dir = opt_.work_dir;
+  if (!dir.empty() && read_plan(in_dir(dir, "plan"), &plan_)) {
+    if (plan_.fingerprint != opt_.fingerprint)
+      throw std::runtime_error(in_dir(dir, "plan") + ": the plan was made for another job (fingerprint " +
+                               plan_.fingerprint + ", this job " + opt_.fingerprint + ")");
+    plan_read_ = true;
+  }
+  if (!plan_read_) {
+    const auto start = Clock::now();
+    plan_ = Plan{};
+    plan_.fingerprint = opt_.fingerprint;
+    if (root_->failed()) {
+      plan_.nodes = plan_.failures = 1;
+    } else {
+      SubproblemSink::collect_into(&plan_.solutions);
+      const std::size_t target = static_cast<std::size_t>(std::max(1u, opt_.split)) * std::max(1u, workers);
+      Gecode::Search::Options so;
+      Expansion ex = expand(root_->clone(), target, true,
+                            [&](const Gecode::Search::Statistics& s) { return stop.stop(s, so); });
+      SubproblemSink::collect_into(nullptr);
+      for (OpenNode& n : ex.open) delete n.space;
+      stop.discard();
+      if (ex.stopped) return false;
+      plan_.nodes = ex.stats.node;
+      plan_.failures = ex.stats.fail;
+      plan_.propagations = ex.stats.propagate;
+      plan_.depth = ex.stats.depth;
+      for (OpenNode& n : ex.open) plan_.subproblems.push_back(std::move(n.path));
+    }
+    plan_.time_s = seconds_since(start);
+    if (!dir.empty()) write_plan(in_dir(dir, "plan"), plan_);
+  }
+  std::lock_guard<std::mutex> lock(m_);
+  nodes_ = plan_.nodes;
+  failures_ = plan_.failures;
+  propagations_ = plan_.propagations;
+  depth_ = plan_.depth;
+  for (const Solution& s : plan_.solutions) deliver(s);
+  if (!dir.empty()) {
+    journal_ = std::make_unique<Journal>(in_dir(dir, "journal"), plan_.subproblems.size(), &warnings_);
+    for (const SubproblemResult& r : journal_->records()) {
+      ++done_;
+      ++resumed_;
+      nodes_ += r.nodes;
+      failures_ += r.failures;
+      propagations_ += r.propagations;
+      depth_ = std::max<unsigned long>(depth_, plan_.subproblems[r.id].depth + r.depth);
+      for (const Solution& s : r.solutions) deliver(s);
+    }
+  }
+  return true;
+}
+
+std::vector<std::uint64_t> DecomposedJob::pending() const {
+  std::vector<std::uint64_t> ids;
+  for (std::uint64_t i = 0; i < plan_.subproblems.size(); ++i)
+    if (!journal_ || !journal_->done(i)) ids.push_back(i);
+  return ids;
+}
+
+bool DecomposedJob::solve(std::uint64_t id, const Path& path, DriverStop& stop, SubproblemResult* r) {
+  const auto start = Clock::now();
+  *r = SubproblemResult{};
+  r->id = id;
+  Gecode::Space* s;
+  {
+    std::lock_guard<std::mutex> lock(clone_m_);
+    s = root_->clone();
+  }
+  SubproblemSink::collect_into(&r->solutions);
+  struct Reset {
+    ~Reset() { SubproblemSink::collect_into(nullptr); }
+  } reset;
+  s = replay(s, path);
+  Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(s), subproblem_options(opt_, stop));
+  while (HexSpace* sol = engine.next()) delete sol;
+  const Gecode::Search::Statistics es = engine.statistics();
+  stop.discard();
+  r->nodes = engine_nodes(es);
+  r->failures = es.fail;
+  r->propagations = es.propagate;
+  r->depth = es.depth;
+  r->time_s = seconds_since(start);
+  return !engine.stopped();
+}
+
+void DecomposedJob::deliver(const Solution& s) {
+  const std::uint64_t index = ++solutions_;
+  const int h = static_cast<int>(s.hexes.size());
+  if (min_hexes_ < 0 || h < min_hexes_) min_hexes_ = h;
+  if (min_interior_ < 0 || s.interior < min_interior_) min_interior_ = s.interior;
+  if (cb_ && !cb_(index, s.hexes, s.interior)) halt_.store(true);
+}
+
+bool DecomposedJob::record(const SubproblemResult& r) {
+  std::lock_guard<std::mutex> lock(m_);
+  if (journal_) journal_->append(r);
+  ++done_;
+  nodes_ += r.nodes;
+  failures_ += r.failures;
+  propagations_ += r.propagations;
+  depth_ = std::max<unsigned long>(depth_, plan_.subproblems[r.id].depth + r.depth);
+  for (const Solution& s : r.solutions) deliver(s);
+  return !halt_.load();
+}
+
+std::uint64_t DecomposedJob::done() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return done_;
+}
+
+std::uint64_t DecomposedJob::solutions() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return solutions_;
+}
+
+SearchStats DecomposedJob::totals() const {
+  std::lock_guard<std::mutex> lock(m_);
+  SearchStats st;
+  st.solutions = solutions_;
+  st.nodes = nodes_;
+  st.failures = failures_ >= solutions_ ? failures_ - solutions_ : failures_;
+  st.propagations = propagations_;
+  st.max_depth = depth_;
+  st.min_hexes_found = min_hexes_;
+  st.min_interior_vertices_found = min_interior_;
+  st.subproblems = plan_.subproblems.size();
+  st.subproblems_done = done_;
+  st.subproblems_resumed = resumed_;
+  st.plan_resumed = plan_read_;
+  st.warnings = warnings_;
+  return st;
+}
+
+SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
+                           const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  const auto start = Clock::now();
+  const unsigned threads =
+      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+  DecomposedJob job(pb, model, opt, on_solution);
+  DriverStop stop(opt, job.halt());
+
+  std::mutex pm;
+  std::condition_variable pcv;
+  bool finished = false;
+  std::atomic<bool> prepared{false};
+  Clock::time_point work_start = start;
+  std::uint64_t done_at_start = 0;
+  std::thread reporter;
+  if (on_progress && opt.progress_every_s > 0) {
+    reporter = std::thread([&] {
+      std::unique_lock<std::mutex> lock(pm);
+      while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
+                           [&] { return finished; })) {
+        Progress p;
+        p.time_s = seconds_since(start);
+        if (prepared.load()) {
+          const SearchStats t = job.totals();
+          p.nodes = t.nodes + stop.nodes();
+          p.failures = t.failures + stop.fails();
+          p.solutions = t.solutions;
+          p.subproblems = t.subproblems;
+          p.subproblems_done = t.subproblems_done;
+          const std::uint64_t now_done = t.subproblems_done - done_at_start;
+          if (now_done > 0)
+            p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
+                      static_cast<double>(t.subproblems - t.subproblems_done);
+        } else {
+          p.nodes = stop.nodes();
+          p.failures = stop.fails();
+        }
+        on_progress(p);
+      }
+    });
+  }
+
+  std::string error;
+  bool ok = false;
+  try {
+    ok = job.prepare(threads, stop);
+  } catch (...) {
+    {
+      std::lock_guard<std::mutex> lock(pm);
+      finished = true;
+    }
+    pcv.notify_all();
+    if (reporter.joinable()) reporter.join();
+    throw;
+  }
+  if (ok) {
+    {
+      std::lock_guard<std::mutex> lock(pm);
+      work_start = Clock::now();
+      done_at_start = job.done();
+    }
+    prepared.store(true);
+    const std::vector<std::uint64_t> todo = job.pending();
+    std::atomic<std::size_t> next{0};
+    std::mutex em;
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t)
+      pool.emplace_back([&] {
+        try {
+          for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) {
+            if (stop.should_stop()) break;
+            SubproblemResult r;
+            if (!job.solve(todo[i], job.path(todo[i]), stop, &r)) break;
+            if (!job.record(r)) break;
+          }
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(em);
+          if (error.empty()) error = e.what();
+          job.halt_now();
+        }
+      });
+    for (auto& th : pool) th.join();
+  }
+  {
+    std::lock_guard<std::mutex> lock(pm);
+    finished = true;
+  }
+  pcv.notify_all();
+  if (reporter.joinable()) reporter.join();
+  if (!error.empty()) throw std::runtime_error(error);
+
+  SearchStats st = job.totals();
+  st.time_s = seconds_since(start);
+  st.threads = threads;
+  st.complete = ok && st.subproblems_done == st.subproblems;
+  st.interrupted = stop.interrupted();
+  return st;
+}
+
+}  // namespace hexcp::detail

@@ -1,0 +1,97 @@
+// hexcp — search: the decomposed search with a journal (internal; thesis
+// 4.1.3). A DecomposedJob owns the root space, the plan and the journal;
+// the thread engine (decomposed.cpp) and the MPI engine (mpi_search.cpp)
+// drive it. Every subproblem is solved by a sequential DFS from its replayed
+// path; its result is recorded (journal first, then the solutions are
+// handed to the callback, numbered in journal order), so a resumed run
+// numbers them as an uninterrupted one would have and counts each once.
+#pragma once
+
+#include <memory>
+#include <mutex>
+
+#include "search/decompose.hpp"
+#include "search/engine_parts.hpp"
+#include "search/journal.hpp"
+
+namespace hexcp::detail {
+
+/// The model's sink in a decomposed search: collects the solutions of the
+/// subproblem being solved on this thread (or of the expansion).
+class SubproblemSink : public branch::SolutionSink {
+ public:
+  void found(const std::vector<Hex>& hexes, int interior) override;
+  /// Where this thread's solutions go, until reset.
+  static void collect_into(std::vector<Solution>* target);
+};
+
+class DecomposedJob {
+ public:
+  DecomposedJob(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
+                const SolutionCallback& on_solution);
+  ~DecomposedJob();
+
+  /// Reads the plan, or makes it (split * workers subproblems) and writes
+  /// it; opens the journal and hands the recorded solutions to the
+  /// callback. False if the expansion was stopped (nothing is written).
+  bool prepare(unsigned workers, DriverStop& stop);
+
+  /// The subproblems not yet finished.
+  std::vector<std::uint64_t> pending() const;
+  const Path& path(std::uint64_t id) const { return plan_.subproblems[id]; }
+  std::uint64_t size() const { return plan_.subproblems.size(); }
+
+  /// Solves subproblem `id` (from `path`) with a sequential DFS on this
+  /// thread; false if it was stopped (the result is then incomplete).
+  bool solve(std::uint64_t id, const Path& path, DriverStop& stop, SubproblemResult* r);
+
+  /// Records a finished subproblem: journal, then the callback. Thread-safe.
+  /// False if the callback asked to stop.
+  bool record(const SubproblemResult& r);
+
+  /// Totals so far (plan + every record).
+  SearchStats totals() const;
+  std::uint64_t done() const;
+  std::uint64_t resumed() const { return resumed_; }
+  std::uint64_t solutions() const;
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  bool plan_read() const { return plan_read_; }
+  const std::atomic<bool>& halt() const { return halt_; }
+  /// Stops the search (an error elsewhere).
+  void halt_now() { halt_.store(true); }
+
+ private:
+  void deliver(const Solution& s);
+
+  const Problem& pb_;
+  const SearchOptions& opt_;
+  const SolutionCallback& cb_;
+  SubproblemSink sink_;
+  std::unique_ptr<Gecode::Space> root_;
+  std::mutex clone_m_;  ///< cloning reads and restores the root: one at a time
+  Plan plan_;
+  bool plan_read_ = false;
+  std::unique_ptr<Journal> journal_;
+  mutable std::mutex m_;  ///< the journal, the counts and the callback
+  std::uint64_t done_ = 0, resumed_ = 0, solutions_ = 0;
+  std::uint64_t nodes_ = 0, failures_ = 0, propagations_ = 0;
+  unsigned long depth_ = 0;
+  int min_hexes_ = -1, min_interior_ = -1;
+  std::vector<std::string> warnings_;
+  std::atomic<bool> halt_{false};
+};
+
+/// The thread engine: `opt.threads` threads take the pending subproblems.
+SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
+                           const SolutionCallback& on_solution, const ProgressCallback& on_progress);
+
+/// The MPI engine (mpi_search.cpp, or mpi_none.cpp in a build without MPI,
+/// which throws).
+SearchStats run_decomposed_mpi(const Problem& pb, const ModelOptions& model,
+                               const SearchOptions& opt, const SolutionCallback& on_solution,
+                               const ProgressCallback& on_progress);
+
+/// Gecode's options for one sequential subproblem engine.
+Gecode::Search::Options subproblem_options(const SearchOptions& opt, DriverStop& stop);
+
+}  // namespace hexcp::detail

@@ -1,0 +1,202 @@
+// hexcp — search: the decomposed search over MPI (Boost.MPI).
+//
+// Rank 0 is the master: it makes or reads the plan, keeps the journal,
+// numbers and hands out the solutions, and prints; it solves nothing. The
+// other ranks are workers: each builds the same model from the same command
+// line, then asks for a subproblem, replays its path, solves it with a
+// sequential DFS and sends back the record (the journal's line, with its
+// checksum). Messages:
+//   worker -> master  Ready (first), Result (a record line), Aborted (an id)
+//   master -> worker  Work (a subproblem line), Stop
+// A worker stopped by a signal or the time limit answers Aborted; the
+// subproblem stays pending in the journal. Both sides poll with short
+// sleeps rather than block, so idle ranks do not spin on a shared machine.
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include <boost/mpi.hpp>
+#include <boost/serialization/string.hpp>
+
+#include "search/decomposed.hpp"
+
+namespace hexcp::detail {
+
+namespace {
+
+namespace mpi = boost::mpi;
+
+enum Tag : int { Ready = 1, Result = 2, Aborted = 3, Work = 4, Stop = 5 };
+
+void nap() { std::this_thread::sleep_for(std::chrono::milliseconds(1)); }
+
+bool stop_requested(const SearchOptions& opt, const Clock::time_point start) {
+  return (opt.interrupt && opt.interrupt->load()) ||
+         (opt.time_limit_s > 0 && seconds_since(start) > opt.time_limit_s);
+}
+
+SearchStats worker(const mpi::communicator& world, DecomposedJob& job, const SearchOptions& opt) {
+  DriverStop stop(opt, job.halt());
+  world.send(0, Ready, 0);
+  while (true) {
+    mpi::status st;
+    while (true) {
+      if (auto s = world.iprobe(0, mpi::any_tag)) {
+        st = *s;
+        break;
+      }
+      nap();
+    }
+    if (st.tag() == Stop) {
+      int dummy;
+      world.recv(0, Stop, dummy);
+      break;
+    }
+    std::string line;
+    world.recv(0, Work, line);
+    std::uint64_t id = 0;
+    Path path;
+    if (!decode_subproblem(line, &id, &path))
+      throw std::runtime_error("MPI worker: a damaged subproblem message");
+    SubproblemResult r;
+    if (job.solve(id, path, stop, &r)) {
+      world.send(0, Result, encode_record(r));
+    } else {
+      world.send(0, Aborted, static_cast<unsigned long long>(id));
+    }
+  }
+  SearchStats st;
+  st.mpi_worker = true;
+  return st;
+}
+
+SearchStats master(const mpi::communicator& world, DecomposedJob& job, const SearchOptions& opt,
+                   const ProgressCallback& on_progress) {
+  const auto start = Clock::now();
+  const int workers = world.size() - 1;
+  DriverStop stop(opt, job.halt());
+  const bool ok = job.prepare(static_cast<unsigned>(workers), stop);
+  std::vector<std::uint64_t> todo;
+  if (ok) todo = job.pending();
+  const std::uint64_t done_at_start = job.done();
+  const auto work_start = Clock::now();
+  std::size_t next = 0;
+  int stopped_workers = 0, busy = 0;
+  bool stopping = !ok;
+  std::string error;
+  auto last_progress = Clock::now();
+  // Gives the worker its next subproblem, or stops it.
+  auto hand_out = [&](int w) {
+    if (!stopping && next < todo.size()) {
+      const std::uint64_t id = todo[next++];
+      world.send(w, Work, encode_subproblem(id, job.path(id)));
+      ++busy;
+    } else {
+      world.send(w, Stop, 0);
+      ++stopped_workers;
+    }
+  };
+  while (stopped_workers < workers) {
+    if (!stopping && (stop_requested(opt, start) || job.halt().load())) stopping = true;
+    if (on_progress && opt.progress_every_s > 0 &&
+        seconds_since(last_progress) >= opt.progress_every_s) {
+      last_progress = Clock::now();
+      const SearchStats t = job.totals();
+      Progress p;
+      p.nodes = t.nodes;
+      p.failures = t.failures;
+      p.solutions = t.solutions;
+      p.time_s = seconds_since(start);
+      p.subproblems = t.subproblems;
+      p.subproblems_done = t.subproblems_done;
+      const std::uint64_t now_done = t.subproblems_done - done_at_start;
+      if (now_done > 0)
+        p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
+                  static_cast<double>(t.subproblems - t.subproblems_done);
+      on_progress(p);
+    }
+    auto s = world.iprobe(mpi::any_source, mpi::any_tag);
+    if (!s) {
+      nap();
+      continue;
+    }
+    const int w = s->source();
+    switch (s->tag()) {
+      case Ready: {
+        int dummy;
+        world.recv(w, Ready, dummy);
+        break;
+      }
+      case Result: {
+        std::string line;
+        world.recv(w, Result, line);
+        --busy;
+        SubproblemResult r;
+        if (!decode_record(line, &r) || r.id >= job.size()) {
+          if (error.empty()) error = "MPI master: a damaged result from rank " + std::to_string(w);
+          stopping = true;
+        } else {
+          try {
+            if (!job.record(r)) stopping = true;
+          } catch (const std::exception& e) {
+            if (error.empty()) error = e.what();
+            stopping = true;
+          }
+        }
+        break;
+      }
+      case Aborted: {
+        unsigned long long id;
+        world.recv(w, Aborted, id);
+        --busy;
+        stopping = true;
+        break;
+      }
+      default: {
+        if (error.empty()) error = "MPI master: an unknown message from rank " + std::to_string(w);
+        std::string junk;
+        world.recv(w, s->tag(), junk);
+        stopping = true;
+        continue;
+      }
+    }
+    hand_out(w);
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  SearchStats st = job.totals();
+  st.time_s = seconds_since(start);
+  st.threads = static_cast<unsigned>(workers);
+  st.ranks = static_cast<unsigned>(world.size());
+  st.complete = ok && st.subproblems_done == st.subproblems;
+  st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());
+  return st;
+}
+
+}  // namespace
+
+SearchStats run_decomposed_mpi(const Problem& pb, const ModelOptions& model,
+                               const SearchOptions& opt, const SolutionCallback& on_solution,
+                               const ProgressCallback& on_progress) {
+  mpi::environment env(mpi::threading::single, true);
+  mpi::communicator world;
+  if (world.size() < 2) {
+    SearchOptions one = opt;
+    one.mpi = false;
+    SearchStats st = run_decomposed(pb, model, one, on_solution, on_progress);
+    st.ranks = 1;
+    st.warnings.push_back("--mpi with one process: the subproblems were solved on " +
+                          std::to_string(st.threads) + " thread(s) of this process");
+    return st;
+  }
+  DecomposedJob job(pb, model, opt, on_solution);
+  if (world.rank() == 0) return master(world, job, opt, on_progress);
+  SearchStats st = worker(world, job, opt);
+  st.ranks = static_cast<unsigned>(world.size());
+  return st;
+}
+
+}  // namespace hexcp::detail
+
+namespace hexcp {
+bool mpi_available() { return true; }
+}  // namespace hexcp
