@@ -168,7 +168,7 @@ int cmd_search(const std::vector<std::string>& given) {
   }
   if (!work_dir.empty()) {
     try {
-      if (!resuming && has_job(work_dir)) {
+      if (!resuming && !worker && has_job(work_dir)) {
         std::cerr << "hexcp search: " << work_dir << " holds a job already: hexcp search --resume "
                   << work_dir << " finishes it (or give another directory)\n";
         return exit_usage;

@@ -2,7 +2,7 @@
 # Builds hexcp and runs the whole test suite twice:
 #   1. Release build in build/, ctest;
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build (RelWithDebInfo)
-#      in build-asan/, ctest.
+#      in build-asan/, without MPI, ctest.
 #
 #   scripts/run-tests.sh            both
 #   scripts/run-tests.sh release    the Release build only
@@ -34,7 +34,10 @@ source "$root/scripts/deps.sh"
 # python3 reads the JSON output in tests/cli/*.sh.
 # regina-normal-dev: Regina decides whether meshes found by `hexcp bound` are balls (the build
 # works without it; the tests then check that it says it cannot decide).
-hexcp_ensure_deps python3 regina-normal-dev
+# libboost-mpi-dev, openmpi-bin: the MPI search (hexcp search --mpi), tested with mpirun in the
+# Release build; the sanitizer build is made without MPI, so that the build without it is
+# tested too (Open MPI's own allocations would also swamp the leak checker).
+hexcp_ensure_deps python3 regina-normal-dev libboost-mpi-dev openmpi-bin
 
 start=$SECONDS
 
@@ -47,7 +50,7 @@ fi
 
 if [[ "$what" != release ]]; then
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests ($asan_build)"
-  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
   cmake --build "$asan_build" -j "$jobs"
   # Leak checking is on: Gecode frees what hexcp's spaces allocate, and the
   # suite passes with it. Any UB report aborts (the build also sets

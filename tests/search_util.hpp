@@ -70,13 +70,11 @@ struct Found {
   std::vector<int> interior;
 };
 
-inline Found search(const Problem& pb, const ModelOptions& mo = {}, unsigned threads = 1,
-                    bool keep = true, unsigned split = 64) {
+/// Runs the search with these engine options, keeping the meshes.
+inline Found search_with(const Problem& pb, const ModelOptions& mo, const SearchOptions& so,
+                         bool keep = true) {
   Found f;
   std::mutex m;
-  SearchOptions so;
-  so.threads = threads;
-  so.split = split;
   f.stats = run_search(pb, mo, so, [&](std::uint64_t, const std::vector<Hex>& h, int interior) {
     if (keep) {
       std::lock_guard<std::mutex> lock(m);
@@ -86,6 +84,20 @@ inline Found search(const Problem& pb, const ModelOptions& mo = {}, unsigned thr
     return true;
   });
   return f;
+}
+
+inline Found search(const Problem& pb, const ModelOptions& mo = {}, unsigned threads = 1,
+                    bool keep = true, unsigned split = 64) {
+  SearchOptions so;
+  so.threads = threads;
+  so.split = split;
+  return search_with(pb, mo, so, keep);
+}
+
+/// The meshes as found (labels included), in no particular order: a
+/// decomposed search replays the same paths, so it finds the same labels.
+inline std::multiset<std::vector<Hex>> raw_meshes(const Found& f) {
+  return {f.meshes.begin(), f.meshes.end()};
 }
 
 inline std::set<Canon> canonical_set(const Found& f, int nb) {
