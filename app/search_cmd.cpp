@@ -232,7 +232,10 @@ int cmd_search(const std::vector<std::string>& given) {
         << " slots\n";
   human.unsetf(std::ios::floatfield);
   if (st.subproblems > 0 || !work_dir.empty() || mpi) {
-    human << "  subproblems: " << st.subproblems_done << " of " << st.subproblems << " done";
+    if (work_dir.empty() && !mpi)
+      human << "  subproblems: " << st.subproblems << " (split search)";
+    else
+      human << "  subproblems: " << st.subproblems_done << " of " << st.subproblems << " done";
     if (st.subproblems_resumed) human << " (" << st.subproblems_resumed << " in earlier runs)";
     if (st.ranks) human << ", " << st.ranks << " MPI processes";
     human << "\n";

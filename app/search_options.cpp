@@ -207,7 +207,8 @@ void print_progress(const Progress& p) {
     }
   }
   std::fprintf(stderr, "[%8.1fs] %llu nodes (%.0f/s), %llu failures, %llu solutions%s\n", p.time_s,
-               static_cast<unsigned long long>(p.nodes), p.time_s > 0 ? p.nodes / p.time_s : 0.0,
+               static_cast<unsigned long long>(p.nodes),
+               p.time_s > 0 ? static_cast<double>(p.nodes - p.nodes_resumed) / p.time_s : 0.0,
                static_cast<unsigned long long>(p.failures),
                static_cast<unsigned long long>(p.solutions), sub.c_str());
 }

@@ -28,13 +28,6 @@ From the journals: per run the expansion (plan) time and the spread of subproble
 microseconds): count, min, median, p90, p99 (nearest rank), max, max/median, and the share of the
 summed subproblem time taken by the largest 1 % of subproblems (ceil(count/100) of them).
 
-MPI runs are launched as `mpirun -np 1 -wdir A HEXCP ... : -np N-1 -wdir B HEXCP ...` with the same
-arguments and a relative --work-dir: rank 0 (the only rank that uses the directory) works in A, the
-workers in an empty B. hexcp 0.1.0's workers check that the work directory holds no job before
-running, and lose the race against the master that has just created it (exit 2, "holds a job
-already"); the script probes for this once (on a tiny level) and records the result as
-mpi_work_dir_race in the JSON.
-
 Writes bench/results/parallel-<instance>-H<h>-V<v>.csv (one row per run) and .json (everything:
 machine, command, runs, summary, subproblem spreads, disagreements) unless --csv/--json say
 otherwise ("-" = do not write), and prints a Markdown section for docs/benchmarks.md. --smoke runs
@@ -42,7 +35,7 @@ examples/data/block_3x1x1.mesh -H 12 -V 6, one repeat, T <= 2, MPI with 3 ranks 
 few seconds, writes no files unless asked, and prints "parallel benchmark: all runs agree" when
 everything agrees (for the test suite).
 """
-import argparse, csv, json, math, os, shutil, statistics, subprocess, sys, tempfile, time
+import argparse, csv, json, math, os, shlex, shutil, statistics, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "examples", "data")
@@ -78,32 +71,6 @@ def mpi_env():
         env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
         env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     return env
-
-
-def mpi_command(mpirun, n, args, base):
-    """mpirun with rank 0 in BASE/master and the workers in BASE/workers (see the docstring)."""
-    m, w = os.path.join(base, "master"), os.path.join(base, "workers")
-    os.makedirs(m)
-    os.makedirs(w)
-    return [mpirun, "--oversubscribe", "-np", "1", "-wdir", m] + args + \
-           [":", "-np", str(n - 1), "-wdir", w] + args, m
-
-
-def probe_mpi_race(hexcp, mpirun, tmp):
-    """True if `mpirun -np 3 hexcp search --mpi --work-dir DIR` fails because the workers find the
-    job the master has just created (tiny level); None if the probe says something else."""
-    d = os.path.join(tmp, "probe")
-    cmd = [mpirun, "--oversubscribe", "-np", "3", hexcp, "search",
-           os.path.join(DATA, "block_3x1x1.mesh"), "-H", "12", "-V", "6", "--json", "--quiet",
-           "--mpi", "--work-dir", d]
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=120)
-    except subprocess.SubprocessError:
-        return None
-    shutil.rmtree(d, ignore_errors=True)
-    if p.returncode == 0:
-        return False
-    return True if "holds a job already" in p.stderr else None
 
 
 def read_plan_expansion(d):
@@ -173,9 +140,10 @@ def run_one(a, kind, k, rep, tmp, mpirun):
         work = os.path.join(tmp, "decomposed-T%d-r%d" % (k, rep))
         cmd = base + ["-t", str(k), "--split", str(a.split), "--work-dir", work] + a.extra
     else:
-        args = base + ["--mpi", "--split", str(a.split), "--work-dir", "work"] + a.extra
-        cmd, master = mpi_command(mpirun, k, args, os.path.join(tmp, "mpi-N%d-r%d" % (k, rep)))
-        work, env = os.path.join(master, "work"), mpi_env()
+        work = os.path.join(tmp, "mpi-N%d-r%d" % (k, rep))
+        cmd = [mpirun, "--oversubscribe", "-np", str(k)] + base + \
+              ["--mpi", "--split", str(a.split), "--work-dir", work] + a.extra
+        env = mpi_env()
     t0 = time.perf_counter()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, env=env,
@@ -205,7 +173,7 @@ def run_one(a, kind, k, rep, tmp, mpirun):
            "sub_min_s": None, "sub_median_s": None, "sub_p90_s": None, "sub_p99_s": None,
            "sub_max_s": None, "sub_max_over_median": None, "sub_sum_s": None,
            "sub_top1pct_share": None, "agree": None, "problems": "",
-           "command": " ".join(cmd)}
+           "command": shlex.join(cmd)}
     problems = []
     if rc != 0:
         tail = " | ".join(stderr.strip().splitlines()[-3:])
@@ -236,8 +204,7 @@ def run_one(a, kind, k, rep, tmp, mpirun):
                 problems.append("expansion %d + journal %d nodes != %s reported" % (
                     plan["nodes"], row["journal_nodes"], d.get("nodes")))
         if not a.keep_work_dirs:
-            shutil.rmtree(os.path.dirname(os.path.dirname(work)) if kind == "mpi" else work,
-                          ignore_errors=True)
+            shutil.rmtree(work, ignore_errors=True)
     if d and d.get("threads") != workers:
         problems.append("reports %s threads/workers, expected %d" % (d.get("threads"), workers))
     if d and kind == "mpi" and d.get("mpi_ranks") != k:
@@ -339,7 +306,7 @@ def main():
     json_path = None if a.json == "-" else (a.json or stem + ".json")
 
     meta = machine(a.hexcp)
-    meta["command"] = " ".join(["bench/parallel.py"] + sys.argv[1:])
+    meta["command"] = shlex.join(["bench/parallel.py"] + sys.argv[1:])
     notes = []
     if a.mpi_ranks.strip().lower() == "none":
         ranks = []
@@ -351,22 +318,12 @@ def main():
             ap.error("--mpi-ranks: every N must be at least 2 (rank 0 solves nothing)")
     mpirun = shutil.which("mpirun")
     tmp = tempfile.mkdtemp(prefix="hexcp-parallel-")
-    race = None
     if ranks and not mpirun:
         notes.append("MPI runs skipped: no mpirun on PATH")
         ranks = []
     elif ranks and MPI_OFF in meta["hexcp_version"]:
         notes.append("MPI runs skipped: `hexcp --version` says \"%s\"" % MPI_OFF)
         ranks = []
-    elif ranks:
-        race = probe_mpi_race(a.hexcp, mpirun, tmp)
-        if race:
-            notes.append("hexcp bug: `mpirun -np 3 hexcp search --mpi --work-dir DIR` fails (the "
-                         "workers find the job the master has just created in DIR: \"holds a job "
-                         "already\"); MPI runs here start the workers in another directory")
-        elif race is None:
-            notes.append("the MPI probe (mpirun -np 3, block_3x1x1, --work-dir) failed for "
-                         "another reason; see the MPI runs below")
     for n in notes:
         print("NOTE: " + n, flush=True)
 
@@ -453,7 +410,7 @@ def main():
                                              "max_hexes": a.H, "max_interior_vertices": a.V,
                                              "extra": a.extra},
                "split": a.split, "repeats": a.repeats, "max_threads": a.max_threads,
-               "mpi_ranks": ranks, "mpi_work_dir_race": race, "notes": notes,
+               "mpi_ranks": ranks, "notes": notes,
                "baseline": base, "summary": summary, "runs": [r for (r, _) in runs],
                "disagreements": bad, "markdown": md}
         with open(json_path, "w") as f:

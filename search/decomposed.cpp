@@ -100,6 +100,8 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
       for (const Solution& s : r.solutions) deliver(s);
     }
   }
+  // What this run did not explore (a new plan's expansion is this run's work).
+  nodes_resumed_ = nodes_ - (plan_read_ ? 0 : plan_.nodes);
   return true;
 }
 
@@ -213,6 +215,7 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
           p.solutions = t.solutions;
           p.subproblems = t.subproblems;
           p.subproblems_done = t.subproblems_done;
+          p.nodes_resumed = job.nodes_resumed();
           const std::uint64_t now_done = t.subproblems_done - done_at_start;
           if (now_done > 0)
             p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *

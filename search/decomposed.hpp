@@ -53,6 +53,8 @@ class DecomposedJob {
   SearchStats totals() const;
   std::uint64_t done() const;
   std::uint64_t resumed() const { return resumed_; }
+  /// The nodes of the plan and of the records read at opening.
+  std::uint64_t nodes_resumed() const { return nodes_resumed_; }
   std::uint64_t solutions() const;
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool plan_read() const { return plan_read_; }
@@ -73,7 +75,7 @@ class DecomposedJob {
   bool plan_read_ = false;
   std::unique_ptr<Journal> journal_;
   mutable std::mutex m_;  ///< the journal, the counts and the callback
-  std::uint64_t done_ = 0, resumed_ = 0, solutions_ = 0;
+  std::uint64_t done_ = 0, resumed_ = 0, solutions_ = 0, nodes_resumed_ = 0;
   std::uint64_t nodes_ = 0, failures_ = 0, propagations_ = 0;
   unsigned long depth_ = 0;
   int min_hexes_ = -1, min_interior_ = -1;

@@ -23,6 +23,7 @@ using detail::DriverStop;
 struct SplitResult {
   Gecode::Search::Statistics stats;
   bool stopped = false;
+  std::size_t subproblems = 0;
 };
 
 /// The embarrassingly parallel search of thesis 4.1.3: expand the tree
@@ -44,6 +45,7 @@ SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, un
   };
   std::deque<Item> open;
   for (auto& n : ex.open) open.push_back({n.space, n.path.depth});
+  res.subproblems = open.size();
   // Solve the subproblems.
   std::mutex m;
   std::atomic<bool> halted{false};
@@ -147,6 +149,7 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
     SplitResult r = split_search(root, so, threads, opt.split, stop);
     s = r.stats;
     stopped = r.stopped;
+    st.subproblems = r.subproblems;
   }
   {
     std::lock_guard<std::mutex> lock(pm);

@@ -87,6 +87,7 @@ struct Progress {
   double time_s = 0;
   std::uint64_t subproblems_done = 0, subproblems = 0;  ///< decomposed search (else 0)
   double eta_s = -1;  ///< decomposed search: estimated time left (-1: unknown)
+  std::uint64_t nodes_resumed = 0;  ///< decomposed search: nodes recorded by earlier runs
 };
 
 /// Called for every solution, under the collector's lock (so it may write

@@ -10,7 +10,8 @@
 //   master -> worker  Work (a subproblem line), Stop
 // A worker stopped by a signal or the time limit answers Aborted; the
 // subproblem stays pending in the journal. Both sides poll with short
-// sleeps rather than block, so idle ranks do not spin on a shared machine.
+// sleeps (20 us doubling to 1 ms) rather than block, so idle ranks do not
+// spin on a shared machine.
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -28,7 +29,20 @@ namespace mpi = boost::mpi;
 
 enum Tag : int { Ready = 1, Result = 2, Aborted = 3, Work = 4, Stop = 5 };
 
-void nap() { std::this_thread::sleep_for(std::chrono::milliseconds(1)); }
+/// Polling without spinning: sleeps from 20 us, doubling to 1 ms while
+/// nothing arrives (a subproblem often takes a few milliseconds, so a fixed
+/// 1 ms sleep on both sides would cost a noticeable share).
+class Backoff {
+ public:
+  void nap() {
+    std::this_thread::sleep_for(std::chrono::microseconds(us_));
+    us_ = std::min(us_ * 2, 1000);
+  }
+  void reset() { us_ = 20; }
+
+ private:
+  int us_ = 20;
+};
 
 bool stop_requested(const SearchOptions& opt, const Clock::time_point start) {
   return (opt.interrupt && opt.interrupt->load()) ||
@@ -40,12 +54,13 @@ SearchStats worker(const mpi::communicator& world, DecomposedJob& job, const Sea
   world.send(0, Ready, 0);
   while (true) {
     mpi::status st;
+    Backoff wait;
     while (true) {
       if (auto s = world.iprobe(0, mpi::any_tag)) {
         st = *s;
         break;
       }
-      nap();
+      wait.nap();
     }
     if (st.tag() == Stop) {
       int dummy;
@@ -85,6 +100,7 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
   bool stopping = !ok;
   std::string error;
   auto last_progress = Clock::now();
+  Backoff wait;
   // Gives the worker its next subproblem, or stops it.
   auto hand_out = [&](int w) {
     if (!stopping && next < todo.size()) {
@@ -109,6 +125,7 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
       p.time_s = seconds_since(start);
       p.subproblems = t.subproblems;
       p.subproblems_done = t.subproblems_done;
+      p.nodes_resumed = job.nodes_resumed();
       const std::uint64_t now_done = t.subproblems_done - done_at_start;
       if (now_done > 0)
         p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
@@ -117,9 +134,10 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
     }
     auto s = world.iprobe(mpi::any_source, mpi::any_tag);
     if (!s) {
-      nap();
+      wait.nap();
       continue;
     }
+    wait.reset();
     const int w = s->source();
     switch (s->tag()) {
       case Ready: {
