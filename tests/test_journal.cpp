@@ -142,7 +142,7 @@ TEST_CASE("journal: a resumed search redoes only what is missing, and drops dama
   }
 }
 
-TEST_CASE("journal: records and subproblem lines round-trip; damage is detected") {
+TEST_CASE("journal: records and subproblem lines round-trip, and damage is detected") {
   detail::SubproblemResult r;
   r.id = 7;
   r.nodes = 123456789012ull;
