@@ -226,8 +226,9 @@ int cmd_search(const std::vector<std::string>& given) {
         << (st.complete ? "" : " found so far (the search is not complete)") << "\n"
         << "  nodes " << st.nodes << ", failures " << st.failures << ", max depth "
         << st.max_depth << ", " << std::fixed << std::setprecision(3) << st.time_s << " s, "
-        << (st.ranks > 1 ? plural(st.threads, "worker process", "worker processes")
-                         : plural(st.threads, "thread", "threads"))
+        << (st.engine == "processes" || st.engine == "mpi"
+                ? plural(st.threads, "worker process", "worker processes")
+                : plural(st.threads, "thread", "threads"))
         << ", " << st.slots
         << " slots\n";
   human.unsetf(std::ios::floatfield);
@@ -254,6 +255,7 @@ int cmd_search(const std::vector<std::string>& given) {
         .unum("max_depth", st.max_depth)
         .real("time_s", st.time_s)
         .num("threads", st.threads)
+        .str("engine", st.engine)
         .num("max_hexes", max_hexes)
         .num("max_interior_vertices", max_interior)
         .num_or_null("min_hexes_found", st.min_hexes_found)

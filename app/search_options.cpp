@@ -69,6 +69,8 @@ void add_rule_options(po::options_description& desc) {
       "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
+      "gecode-distinct", "distinct vertices with Gecode's distinct() per slot instead of the "
+                         "DistinctVertices rule (same pruning; for measurements)")(
       "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
       "no-homology", "drop the Z2-homology rule")(
       "forbid-edge", po::value<std::vector<std::string>>()->composing(),
@@ -79,10 +81,12 @@ void add_rule_options(po::options_description& desc) {
 void add_engine_options(po::options_description& desc) {
   desc.add_options()("threads,t", po::value<int>()->default_value(1),
                      "search threads; 0 = all cores")(
-      "parallel", po::value<std::string>()->default_value("split"),
-      "with several threads: split (breadth-first split into subproblems, each solved by a "
-      "sequential DFS; thesis 4.1.3) or gecode (Gecode's work-stealing parallel DFS, which has "
-      "been seen to lose solutions on this model: not for proofs)")(
+      "parallel", po::value<std::string>()->default_value("processes"),
+      "with several threads: processes (split breadth-first into subproblems, each solved by a "
+      "sequential DFS in one of T worker processes; thesis 4.1.3), threads (the same on T "
+      "threads of this process: slower, Gecode's memory locks are process-wide; also used with "
+      "--limit), or gecode (Gecode's work-stealing parallel DFS, which has been seen to lose "
+      "solutions on this model: not for proofs)")(
       "split", po::value<unsigned>()->default_value(64), "split: at least K subproblems per thread")(
       "time-limit", po::value<double>()->default_value(0), "stop after S seconds (0 = none)")(
       "progress", po::value<double>()->default_value(5),
@@ -100,6 +104,7 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   mo->front = vm["front"].as<std::string>();
   mo->front_bound = vm.count("no-front-bound") == 0;
   mo->front_lookahead = vm.count("no-front-lookahead") == 0;
+  mo->gecode_distinct = vm.count("gecode-distinct") > 0;
   for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
                              std::tuple{"homology", "no-homology", &mo->homology}}) {
     if (vm.count(on) && vm.count(off))
@@ -146,9 +151,10 @@ bool read_engine_options(const po::variables_map& vm, const std::string& cmd, Se
     return bad("--threads, --time-limit and --progress must not be negative");
   so->threads = static_cast<unsigned>(threads);
   const std::string parallel = vm["parallel"].as<std::string>();
-  if (parallel == "split") so->parallel = ParallelMode::Split;
+  if (parallel == "processes") so->parallel = ParallelMode::Processes;
+  else if (parallel == "threads" || parallel == "split") so->parallel = ParallelMode::Split;
   else if (parallel == "gecode") so->parallel = ParallelMode::GecodeStealing;
-  else return bad("--parallel must be split or gecode");
+  else return bad("--parallel must be processes, threads or gecode");
   so->split = vm["split"].as<unsigned>();
   so->time_limit_s = time_limit;
   so->progress_every_s = vm.count("quiet") ? 0 : progress;

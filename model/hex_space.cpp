@@ -7,6 +7,7 @@
 #include "propagators/bipartite.hpp"
 #include "propagators/edge_diagonal_disjoint.hpp"
 #include "propagators/face_match.hpp"
+#include "propagators/distinct_vertices.hpp"
 #include "propagators/forbidden_edges.hpp"
 #include "propagators/z2_homology.hpp"
 #include "symmetry/interior_precedence.hpp"
@@ -63,7 +64,10 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
     return;
   }
   IntVarArgs x(x_);
-  for (int k = 0; k < pb.slots(); ++k) distinct(*this, x.slice(8 * k, 1, 8), opt.distinct_level);
+  if (opt.gecode_distinct)
+    for (int k = 0; k < pb.slots(); ++k) distinct(*this, x.slice(8 * k, 1, 8), IPL_VAL);
+  else
+    prop::distinct_vertices(*this, x, pb);
   prop::edge_diagonal_disjoint(*this, x, pb);
   prop::face_match(*this, x, pb);
   if (rules.bipartite) prop::bipartite(*this, x, pb);

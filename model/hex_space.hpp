@@ -36,8 +36,10 @@ struct ModelOptions {
   /// Gecode's precede() over the slot variables (counts must agree).
   bool builtin_precedence = true;
   bool gecode_precede = false;
-  /// Vertex distinctness within a hexahedron with Gecode's distinct().
-  Gecode::IntPropLevel distinct_level = Gecode::IPL_VAL;
+  /// Vertex distinctness within a hexahedron with Gecode's distinct()
+  /// (IPL_VAL, one per slot) instead of DistinctVertices: the same pruning,
+  /// kept to measure the cost of Gecode's Region lock (--gecode-distinct).
+  bool gecode_distinct = false;
   /// A user constraint (the worked example of docs/extending.md): vertex
   /// pairs (0-based labels) that must not be edges. Read by the propagator
   /// during the search: these options must outlive it.

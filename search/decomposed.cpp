@@ -1,6 +1,8 @@
 // hexcp — search: the decomposed search with a journal, on threads.
 #include "search/decomposed.hpp"
 
+#include "search/process_pool.hpp"
+
 #include <condition_variable>
 #include <filesystem>
 #include <stdexcept>
@@ -38,13 +40,15 @@ Gecode::Search::Options subproblem_options(const SearchOptions& opt, DriverStop&
 
 DecomposedJob::DecomposedJob(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                              const SolutionCallback& on_solution)
-    : pb_(pb), opt_(opt), cb_(on_solution) {
-  auto* root = new HexSpace(pb, model, sink_);
-  root_.reset(root);
+    : pb_(pb), model_(model), opt_(opt), cb_(on_solution), root_(make_root()) {}
+
+std::unique_ptr<Gecode::Space> DecomposedJob::make_root() const {
+  std::unique_ptr<Gecode::Space> root(new HexSpace(pb_, model_, sink_));
   std::vector<Solution> none;
   SubproblemSink::collect_into(&none);
-  (void)root_->status();  // a failed root has no subproblems
+  (void)root->status();  // a failed root has no subproblems
   SubproblemSink::collect_into(nullptr);
+  return root;
 }
 
 DecomposedJob::~DecomposedJob() = default;
@@ -112,15 +116,13 @@ std::vector<std::uint64_t> DecomposedJob::pending() const {
   return ids;
 }
 
-bool DecomposedJob::solve(std::uint64_t id, const Path& path, DriverStop& stop, SubproblemResult* r) {
+bool DecomposedJob::solve(std::uint64_t id, const Path& path, Gecode::Space& root, DriverStop& stop,
+                          SubproblemResult* r) {
   const auto start = Clock::now();
   *r = SubproblemResult{};
   r->id = id;
-  Gecode::Space* s;
-  {
-    std::lock_guard<std::mutex> lock(clone_m_);
-    s = root_->clone();
-  }
+  if (root.failed()) throw std::logic_error("hexcp: a subproblem of a failed root");
+  Gecode::Space* s = root.clone();
   SubproblemSink::collect_into(&r->solutions);
   struct Reset {
     ~Reset() { SubproblemSink::collect_into(nullptr); }
@@ -194,72 +196,63 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
   DecomposedJob job(pb, model, opt, on_solution);
   DriverStop stop(opt, job.halt());
 
+  // The plan first, on this thread alone (the worker processes are forked
+  // after it, while this process has one thread).
+  const bool ok = job.prepare(threads, stop);
+  const std::vector<std::uint64_t> todo = ok ? job.pending() : std::vector<std::uint64_t>{};
+  const bool processes = threads > 1 && opt.parallel == ParallelMode::Processes && !todo.empty();
+  std::unique_ptr<ProcessPool> pool;
+  if (processes) pool = std::make_unique<ProcessPool>(job, stop, opt, std::min<std::size_t>(threads, todo.size()));
+
   std::mutex pm;
   std::condition_variable pcv;
   bool finished = false;
-  std::atomic<bool> prepared{false};
-  Clock::time_point work_start = start;
-  std::uint64_t done_at_start = 0;
+  const Clock::time_point work_start = Clock::now();
+  const std::uint64_t done_at_start = job.done();
   std::thread reporter;
-  if (on_progress && opt.progress_every_s > 0) {
+  if (ok && on_progress && opt.progress_every_s > 0) {
     reporter = std::thread([&] {
       std::unique_lock<std::mutex> lock(pm);
       while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
                            [&] { return finished; })) {
         Progress p;
         p.time_s = seconds_since(start);
-        if (prepared.load()) {
-          const SearchStats t = job.totals();
-          p.nodes = t.nodes + stop.nodes();
-          p.failures = t.failures + stop.fails();
-          p.solutions = t.solutions;
-          p.subproblems = t.subproblems;
-          p.subproblems_done = t.subproblems_done;
-          p.nodes_resumed = job.nodes_resumed();
-          const std::uint64_t now_done = t.subproblems_done - done_at_start;
-          if (now_done > 0)
-            p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
-                      static_cast<double>(t.subproblems - t.subproblems_done);
-        } else {
-          p.nodes = stop.nodes();
-          p.failures = stop.fails();
-        }
+        const SearchStats t = job.totals();
+        p.nodes = t.nodes + stop.nodes();
+        p.failures = t.failures + stop.fails();
+        p.solutions = t.solutions;
+        p.subproblems = t.subproblems;
+        p.subproblems_done = t.subproblems_done;
+        p.nodes_resumed = job.nodes_resumed();
+        const std::uint64_t now_done = t.subproblems_done - done_at_start;
+        if (now_done > 0)
+          p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
+                    static_cast<double>(t.subproblems - t.subproblems_done);
         on_progress(p);
       }
     });
   }
 
   std::string error;
-  bool ok = false;
-  try {
-    ok = job.prepare(threads, stop);
-  } catch (...) {
-    {
-      std::lock_guard<std::mutex> lock(pm);
-      finished = true;
+  if (pool) {
+    try {
+      pool->run(todo);
+    } catch (const std::exception& e) {
+      error = e.what();
     }
-    pcv.notify_all();
-    if (reporter.joinable()) reporter.join();
-    throw;
-  }
-  if (ok) {
-    {
-      std::lock_guard<std::mutex> lock(pm);
-      work_start = Clock::now();
-      done_at_start = job.done();
-    }
-    prepared.store(true);
-    const std::vector<std::uint64_t> todo = job.pending();
+  } else if (ok) {
     std::atomic<std::size_t> next{0};
     std::mutex em;
-    std::vector<std::thread> pool;
+    std::vector<std::thread> workers;
     for (unsigned t = 0; t < threads; ++t)
-      pool.emplace_back([&] {
+      workers.emplace_back([&] {
         try {
+          std::unique_ptr<Gecode::Space> root;
           for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) {
             if (stop.should_stop()) break;
+            if (!root) root = job.make_root();
             SubproblemResult r;
-            if (!job.solve(todo[i], job.path(todo[i]), stop, &r)) break;
+            if (!job.solve(todo[i], job.path(todo[i]), *root, stop, &r)) break;
             if (!job.record(r)) break;
           }
         } catch (const std::exception& e) {
@@ -268,7 +261,7 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
           job.halt_now();
         }
       });
-    for (auto& th : pool) th.join();
+    for (auto& th : workers) th.join();
   }
   {
     std::lock_guard<std::mutex> lock(pm);
@@ -281,8 +274,9 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
   SearchStats st = job.totals();
   st.time_s = seconds_since(start);
   st.threads = threads;
+  st.engine = threads == 1 ? "dfs" : opt.parallel == ParallelMode::Processes ? "processes" : "threads";
   st.complete = ok && st.subproblems_done == st.subproblems;
-  st.interrupted = stop.interrupted();
+  st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());
   return st;
 }
 

@@ -41,9 +41,20 @@ class DecomposedJob {
   const Path& path(std::uint64_t id) const { return plan_.subproblems[id]; }
   std::uint64_t size() const { return plan_.subproblems.size(); }
 
-  /// Solves subproblem `id` (from `path`) with a sequential DFS on this
-  /// thread; false if it was stopped (the result is then incomplete).
-  bool solve(std::uint64_t id, const Path& path, DriverStop& stop, SubproblemResult* r);
+  /// A root space of its own for a worker thread (status() done). Spaces
+  /// cloned from one root share Gecode's per-search data (the propagators'
+  /// failure counts, which every failure writes, and the heap-chunk cache),
+  /// so threads replaying from one root slow each other down; a root per
+  /// thread keeps them apart, as separate processes are.
+  std::unique_ptr<Gecode::Space> make_root() const;
+  /// The job's own root (one worker per process, as under MPI).
+  Gecode::Space& root() { return *root_; }
+
+  /// Solves subproblem `id` (from `path`, replayed on a clone of `root`)
+  /// with a sequential DFS on this thread; false if it was stopped (the
+  /// result is then incomplete).
+  bool solve(std::uint64_t id, const Path& path, Gecode::Space& root, DriverStop& stop,
+             SubproblemResult* r);
 
   /// Records a finished subproblem: journal, then the callback. Thread-safe.
   /// False if the callback asked to stop.
@@ -66,11 +77,11 @@ class DecomposedJob {
   void deliver(const Solution& s);
 
   const Problem& pb_;
+  const ModelOptions& model_;
   const SearchOptions& opt_;
   const SolutionCallback& cb_;
-  SubproblemSink sink_;
+  mutable SubproblemSink sink_;  // stateless: shared by every root
   std::unique_ptr<Gecode::Space> root_;
-  std::mutex clone_m_;  ///< cloning reads and restores the root: one at a time
   Plan plan_;
   bool plan_read_ = false;
   std::unique_ptr<Journal> journal_;

@@ -90,7 +90,11 @@ SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, un
 
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
-  if (opt.mpi || !opt.work_dir.empty()) {
+  const unsigned want =
+      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+  // Worker processes report whole subproblems: not with a solution limit.
+  if (opt.mpi || !opt.work_dir.empty() ||
+      (want > 1 && opt.parallel == ParallelMode::Processes && opt.limit == 0)) {
     SearchStats st = opt.mpi ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
                              : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
     st.rules = resolve_rules(pb, model);
@@ -138,6 +142,7 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
   Gecode::Search::Statistics s;
   bool stopped = false;
   if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
+    if (threads > 1) st.engine = "gecode";
     Gecode::DFS<HexSpace> engine(root, so);
     // Every solution is taken by the collector inside the search, so the
     // engine itself returns none; next() returns null when the tree is
@@ -146,6 +151,7 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
     s = engine.statistics();
     stopped = engine.stopped();
   } else {
+    st.engine = "threads";
     SplitResult r = split_search(root, so, threads, opt.split, stop);
     s = r.stats;
     stopped = r.stopped;

@@ -22,8 +22,12 @@ namespace hexcp {
 /// How several threads share the tree.
 enum class ParallelMode {
   /// Expand the tree breadth-first into at least split * threads
-  /// subproblems, then solve each with a sequential DFS on a pool of
-  /// threads (thesis 4.1.3). The default.
+  /// subproblems (thesis 4.1.3), then solve each with a sequential DFS in
+  /// one of `threads` forked worker processes (search/process_pool.hpp:
+  /// two threads of one process contend on Gecode's global memory locks).
+  /// The default; with a solution limit the threads below are used.
+  Processes,
+  /// The same split, solved on a pool of threads in this process.
   Split,
   /// Gecode's parallel DFS with work stealing. In our measurements it
   /// sometimes loses solutions on this model (about 1 run in 25 with 8
@@ -36,7 +40,7 @@ enum class ParallelMode {
 
 struct SearchOptions {
   unsigned threads = 1;          ///< 0 = all cores
-  ParallelMode parallel = ParallelMode::Split;
+  ParallelMode parallel = ParallelMode::Processes;
   unsigned split = 64;           ///< Split: subproblems per thread (at least)
   std::uint64_t limit = 0;       ///< stop after this many solutions (0 = all)
   double time_limit_s = 0;       ///< 0 = none
@@ -67,7 +71,10 @@ struct SearchStats {
   std::uint64_t max_depth = 0;
   std::uint64_t propagations = 0;
   double time_s = 0;
-  unsigned threads = 1;
+  unsigned threads = 1;  ///< threads, worker processes or MPI workers
+  /// What ran: "dfs" (one thread), "threads", "processes", "mpi" or "gecode"
+  /// (Gecode's work-stealing DFS).
+  std::string engine = "dfs";
   int min_hexes_found = -1;             ///< -1: no solution
   int min_interior_vertices_found = -1;
   int slots = 0;                        ///< hexahedron slots of the model

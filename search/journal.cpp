@@ -148,7 +148,8 @@ bool read_plan(const std::string& file, Plan* plan) {
   ss << f.rdbuf();
   const std::string all = ss.str();
   auto damaged = [&](const std::string& why) {
-    return std::runtime_error(file + ": the plan is damaged (" + why + ")");
+    return std::runtime_error(file + ": the plan is damaged (" + why +
+                              "); delete it and the journal beside it to start the job again");
   };
   // The last line is "crc X" over everything before it.
   if (all.size() < 13 || all.back() != '\n') throw damaged("it is cut short");

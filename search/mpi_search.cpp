@@ -13,6 +13,7 @@
 // sleeps (20 us doubling to 1 ms) rather than block, so idle ranks do not
 // spin on a shared machine.
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -74,7 +75,7 @@ SearchStats worker(const mpi::communicator& world, DecomposedJob& job, const Sea
     if (!decode_subproblem(line, &id, &path))
       throw std::runtime_error("MPI worker: a damaged subproblem message");
     SubproblemResult r;
-    if (job.solve(id, path, stop, &r)) {
+    if (job.solve(id, path, job.root(), stop, &r)) {
       world.send(0, Result, encode_record(r));
     } else {
       world.send(0, Aborted, static_cast<unsigned long long>(id));
@@ -185,6 +186,7 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
   st.time_s = seconds_since(start);
   st.threads = static_cast<unsigned>(workers);
   st.ranks = static_cast<unsigned>(world.size());
+  st.engine = "mpi";
   st.complete = ok && st.subproblems_done == st.subproblems;
   st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());
   return st;
@@ -206,11 +208,22 @@ SearchStats run_decomposed_mpi(const Problem& pb, const ModelOptions& model,
                           std::to_string(st.threads) + " thread(s) of this process");
     return st;
   }
-  DecomposedJob job(pb, model, opt, on_solution);
-  if (world.rank() == 0) return master(world, job, opt, on_progress);
-  SearchStats st = worker(world, job, opt);
-  st.ranks = static_cast<unsigned>(world.size());
-  return st;
+  // An error on any rank (a damaged plan, a journal that cannot be written)
+  // ends the whole job: the other ranks would otherwise wait for messages
+  // that never come. The message is printed here because MPI_Abort ends
+  // this process before the caller could.
+  try {
+    DecomposedJob job(pb, model, opt, on_solution);
+    if (world.rank() == 0) return master(world, job, opt, on_progress);
+    SearchStats st = worker(world, job, opt);
+    st.ranks = static_cast<unsigned>(world.size());
+    return st;
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp search: " << (world.rank() ? "MPI rank " + std::to_string(world.rank()) + ": " : "")
+              << e.what() << std::endl;
+    world.abort(1);
+  }
+  return {};
 }
 
 }  // namespace hexcp::detail

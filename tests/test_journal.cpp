@@ -35,10 +35,12 @@ struct TempDir {
   std::string str() const { return path.string(); }
 };
 
-Found decomposed(const Problem& pb, const std::string& dir, unsigned threads, unsigned split) {
+Found decomposed(const Problem& pb, const std::string& dir, unsigned threads, unsigned split,
+                 ParallelMode mode = ParallelMode::Processes) {
   SearchOptions so;
   so.threads = threads;
   so.split = split;
+  so.parallel = mode;
   so.work_dir = dir;
   so.fingerprint = "test";
   return search_with(pb, {}, so);
@@ -74,11 +76,14 @@ TEST_CASE("journal: the decomposed search finds exactly what plain DFS finds") {
     const Found ref = search(pb);
     REQUIRE(ref.stats.complete);
     for (unsigned split : {1u, 8u, 500u}) {
-      for (unsigned threads : {1u, 3u}) {
+      for (auto [threads, mode] : {std::pair{1u, ParallelMode::Processes}, std::pair{3u, ParallelMode::Processes},
+                                   std::pair{2u, ParallelMode::Split}}) {
         CAPTURE(split);
         CAPTURE(threads);
+        const bool processes = mode == ParallelMode::Processes;
+        CAPTURE(processes);
         TempDir dir("same");
-        const Found f = decomposed(pb, dir.str(), threads, split);
+        const Found f = decomposed(pb, dir.str(), threads, split, mode);
         CHECK(f.stats.complete);
         CHECK(f.stats.solutions == ref.stats.solutions);
         CHECK(f.meshes.size() == ref.meshes.size());

@@ -126,7 +126,7 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
   }
 }
 
-TEST_CASE("search: the split parallel search finds the same meshes for any split") {
+TEST_CASE("search: the split parallel search finds the same meshes for any split, in processes or threads") {
   // Deep splits (thousands of subproblems) and shallow ones partition the
   // tree differently; each must find every mesh exactly once.
   for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 12, 6}, std::tuple{"block_2x1x1.mesh", 8, 12},
@@ -139,12 +139,23 @@ TEST_CASE("search: the split parallel search finds the same meshes for any split
     const auto ref_set = canonical_set(ref, pb.nb());
     for (unsigned split : {1u, 8u, 500u}) {
       for (unsigned threads : {2u, 3u}) {
-        CAPTURE(split);
-        CAPTURE(threads);
-        Found f = search(pb, {}, threads, true, split);
-        CHECK(f.stats.complete);
-        CHECK(f.stats.solutions == ref.stats.solutions);
-        CHECK(canonical_set(f, pb.nb()) == ref_set);
+        for (ParallelMode mode : {ParallelMode::Processes, ParallelMode::Split}) {
+          CAPTURE(split);
+          CAPTURE(threads);
+          const bool processes = mode == ParallelMode::Processes;
+          CAPTURE(processes);
+          SearchOptions so;
+          so.threads = threads;
+          so.split = split;
+          so.parallel = mode;
+          Found f = search_with(pb, {}, so);
+          CHECK(f.stats.complete);
+          CHECK(f.stats.engine == (processes ? "processes" : "threads"));
+          CHECK(f.stats.solutions == ref.stats.solutions);
+          CHECK(f.meshes.size() == ref.meshes.size());
+          CHECK(canonical_set(f, pb.nb()) == ref_set);
+          CHECK(f.stats.nodes == ref.stats.nodes);
+        }
       }
     }
   }

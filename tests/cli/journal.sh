@@ -66,6 +66,9 @@ status=0
 wait "$bg" || status=$?
 bg=""
 [[ "$status" -eq 137 ]] || fail "the search was not killed (exit $status): the level is too short for this test"
+# the worker processes die with it
+sleep 0.5
+if pgrep -f -- "--work-dir $tmp/wd " >/dev/null; then fail "worker processes outlived hexcp after kill -9"; fi
 recorded="$(wc -l <"$tmp/wd/journal")"
 total="$(grep -c '^sub ' "$tmp/wd/plan")"
 [[ "$recorded" -lt "$total" ]] || fail "every subproblem was recorded before the kill"
@@ -81,8 +84,9 @@ resumed="$(json_get "$tmp/resumed.out" subproblems_resumed)"
 [[ "$resumed" -ge 5 && "$resumed" -lt "$total" ]] || fail "resumed $resumed of $total subproblems"
 same_meshes "$tmp/ref" "$tmp/out" || fail "the resumed search wrote other meshes than plain DFS"
 
-# SIGINT: a clean stop with exit 130, then resume finishes
-"$hexcp" search "$box" "${level[@]}" --split 40 --work-dir "$tmp/wd2" --json \
+# SIGINT to hexcp alone (not its workers): a clean stop with exit 130, then
+# resume finishes
+"$hexcp" search "$box" "${level[@]}" -t 2 --split 40 --work-dir "$tmp/wd2" --json \
   >"$tmp/int.out" 2>"$tmp/int.err" &
 bg=$!
 for _ in $(seq 600); do
@@ -104,6 +108,14 @@ printf 'done 3 17 4 2' >>"$tmp/wd2/journal"
 "$hexcp" search --resume "$tmp/wd2" -q --json >"$tmp/dmg.out" 2>"$tmp/dmg.err" || fail "resume of a damaged journal exited $?"
 grep -q "record dropped (it is cut short)" "$tmp/dmg.err" || fail "the damaged record was not reported: $(cat "$tmp/dmg.err")"
 [[ "$(json_get "$tmp/dmg.out" solutions)" == "$ref_n" ]] || fail "resume of a damaged journal: wrong count"
+
+# a damaged plan is refused with a message naming it
+cp -r "$tmp/wd2" "$tmp/wd4"
+sed -i '3s/expansion \([0-9]\)/expansion 9\1/' "$tmp/wd4/plan"
+status=0
+"$hexcp" search --resume "$tmp/wd4" -q >/dev/null 2>"$tmp/plan.err" || status=$?
+[[ "$status" -eq 1 ]] || fail "a damaged plan: exit $status, expected 1"
+grep -q "wd4/plan: the plan is damaged (checksum mismatch)" "$tmp/plan.err" || fail "a damaged plan: $(cat "$tmp/plan.err")"
 
 # misuse
 expect_usage() {

@@ -66,4 +66,11 @@ done
 [[ "$(json_get "$tmp/res.out" subproblems_resumed)" -gt 0 ]] || fail "the MPI resume redid everything"
 "$hexcp" search --resume "$tmp/wd" -q --json >"$tmp/again.out" 2>/dev/null || fail "the local resume exited $?"
 [[ "$(json_get "$tmp/again.out" solutions)" == "$(json_get "$tmp/one.out" solutions)" ]] || fail "local resume: wrong count"
+
+# a damaged plan ends the whole distributed job with the message, not a hang
+sed -i '3s/expansion \([0-9]\)/expansion 9\1/' "$tmp/wd/plan"
+status=0
+mpirun_n 3 "$hexcp" search --resume "$tmp/wd" --mpi -q --json >/dev/null 2>"$tmp/dmg.err" || status=$?
+[[ "$status" -ne 0 ]] || fail "a damaged plan: mpirun exited 0"
+grep -q "the plan is damaged" "$tmp/dmg.err" || fail "a damaged plan: no message: $(cat "$tmp/dmg.err")"
 echo "mpi.sh: all checks passed"
