@@ -8,10 +8,12 @@
 Defaults: examples/data/pyramid.mesh -H 200 -V 11 (about a minute single-threaded on a 2-core
 machine), K = 64, R = 3, T = nproc, MPI ranks 2..T+1. Measures `hexcp search BOUNDARY -H H -V V`:
   plain       -t 1: the sequential DFS, the baseline;
-  split       -t T --split K, T = 2..max: the in-memory breadth-first split into >= K*T subproblems
-              on a thread pool (at T = 1 hexcp runs the plain DFS, so the table shows plain there);
-  decomposed  -t T --split K --work-dir DIR, T = 1..max: the same split with a journal (each
-              subproblem replayed from an archived path, its record appended to DIR/journal);
+  split       -t T --split K --parallel threads|processes, T = 2..max: the breadth-first split
+              into >= K*T subproblems, solved on T threads of one process or T forked worker
+              processes (at T = 1 hexcp runs the plain DFS, so the table shows plain there);
+  decomposed  -t T --split K --work-dir DIR [--parallel threads|processes], T = 1..max: the same
+              split with a journal (each subproblem replayed from an archived path, its record
+              appended to DIR/journal);
   mpi         mpirun -np N --oversubscribe hexcp ... --mpi --split K --work-dir DIR, N in the ranks
               list (rank 0 is the master and solves nothing: N-1 workers). Skipped with a message if
               mpirun is missing, if `hexcp --version` says "MPI search (search --mpi): off", or with
@@ -120,14 +122,17 @@ def spread(times):
 
 def configurations(a, mpi_ranks):
     """(name, kind, threads or ranks) in the order they are run."""
-    c = [("plain T=1", "plain", 1)]
-    c += [("split T=%d" % t, "split", t) for t in range(2, a.max_threads + 1)]
-    c += [("decomposed T=%d" % t, "decomposed", t) for t in range(1, a.max_threads + 1)]
-    c += [("mpi N=%d" % n, "mpi", n) for n in mpi_ranks]
+    c = [("plain T=1", "plain", 1, "")]
+    for t in range(2, a.max_threads + 1):
+        c += [("split %s T=%d" % (m, t), "split", t, m) for m in ("threads", "processes")]
+    c += [("decomposed T=1", "decomposed", 1, "")]
+    for t in range(2, a.max_threads + 1):
+        c += [("decomposed %s T=%d" % (m, t), "decomposed", t, m) for m in ("threads", "processes")]
+    c += [("mpi N=%d" % n, "mpi", n, "") for n in mpi_ranks]
     return c
 
 
-def run_one(a, kind, k, rep, tmp, mpirun):
+def run_one(a, kind, k, mode, rep, tmp, mpirun):
     base = [a.hexcp, "search", a.boundary, "-H", str(a.H), "-V", str(a.V), "--json", "--quiet"]
     if a.cap > 0:
         base += ["--time-limit", str(a.cap)]
@@ -135,10 +140,11 @@ def run_one(a, kind, k, rep, tmp, mpirun):
     if kind == "plain":
         cmd = base + ["-t", "1"] + a.extra
     elif kind == "split":
-        cmd = base + ["-t", str(k), "--split", str(a.split)] + a.extra
+        cmd = base + ["-t", str(k), "--split", str(a.split), "--parallel", mode] + a.extra
     elif kind == "decomposed":
-        work = os.path.join(tmp, "decomposed-T%d-r%d" % (k, rep))
-        cmd = base + ["-t", str(k), "--split", str(a.split), "--work-dir", work] + a.extra
+        work = os.path.join(tmp, "decomposed-%sT%d-r%d" % (mode, k, rep))
+        cmd = base + ["-t", str(k), "--split", str(a.split), "--work-dir", work] + \
+              (["--parallel", mode] if mode else []) + a.extra
     else:
         work = os.path.join(tmp, "mpi-N%d-r%d" % (k, rep))
         cmd = [mpirun, "--oversubscribe", "-np", str(k)] + base + \
@@ -162,7 +168,7 @@ def run_one(a, kind, k, rep, tmp, mpirun):
         except ValueError:
             d = {}
     workers = k - 1 if kind == "mpi" else k
-    row = {"repeat": rep, "config": "", "kind": kind, "threads": k if kind != "mpi" else "",
+    row = {"repeat": rep, "config": "", "kind": kind, "mode": mode, "threads": k if kind != "mpi" else "",
            "mpi_ranks": k if kind == "mpi" else "", "workers": workers,
            "split": a.split if kind != "plain" else "", "rc": rc,
            "wall_s": round(wall, 6), "time_s": d.get("time_s"), "solutions": d.get("solutions"),
@@ -330,8 +336,8 @@ def main():
     configs = configurations(a, ranks)
     runs, bad, ref = [], [], None
     for rep in range(1, a.repeats + 1):
-        for (name, kind, k) in configs:
-            row, problems = run_one(a, kind, k, rep, tmp, mpirun)
+        for (name, kind, k, mode) in configs:
+            row, problems = run_one(a, kind, k, mode, rep, tmp, mpirun)
             row["config"] = name
             # The reference is the first complete plain run (configurations() puts plain first);
             # later plain runs are checked against it like the others.
@@ -356,14 +362,13 @@ def main():
                 ("  DISAGREE: " + row["problems"]) if problems else ""), flush=True)
 
     summary = []
-    for (name, kind, k) in configs:
+    for (name, kind, k, mode) in configs:
         rs = [r for (r, _) in runs if r["config"] == name]
-        s = {"config": name, "kind": kind, "workers": rs[0]["workers"],
+        s = {"config": name, "kind": kind, "mode": mode, "workers": rs[0]["workers"],
              "threads": rs[0]["threads"], "mpi_ranks": rs[0]["mpi_ranks"],
              "repeats": len(rs), "agree": all(r["agree"] for r in rs),
              "solutions": rs[0]["solutions"], "nodes": rs[0]["nodes"],
-             "subproblems": med([r["subproblems"] for r in rs]) if kind in ("decomposed", "mpi")
-             else None,
+             "subproblems": med([r["subproblems"] for r in rs]) if kind != "plain" else None,
              "wall_s": med([r["wall_s"] for r in rs]), "time_s": med([r["time_s"] for r in rs]),
              "wall_s_all": [r["wall_s"] for r in rs], "time_s_all": [r["time_s"] for r in rs]}
         for key in ["plan_s", "sub_min_s", "sub_median_s", "sub_p90_s", "sub_p99_s", "sub_max_s",
@@ -382,13 +387,17 @@ def main():
                                if plain["time_s"] and s["time_s"] else None)
         s["efficiency"] = s["speedup"] / s["workers"] if s["speedup"] else None
     # Overheads: decomposed against plain/split at the same T; MPI against decomposed at T = N-1.
-    by = {(s["kind"], s["workers"]): s for s in summary}
+    by = {(s["kind"], s["workers"], s["mode"]): s for s in summary}
     for s in summary:
         other = None
         if s["kind"] == "decomposed":
-            other = by.get(("plain", 1)) if s["workers"] == 1 else by.get(("split", s["workers"]))
+            other = by.get(("plain", 1, "")) if s["workers"] == 1 else \
+                by.get(("split", s["workers"], s["mode"]))
+        elif s["kind"] == "split":
+            other = by.get(("split", s["workers"], "threads")) if s["mode"] == "processes" else None
         elif s["kind"] == "mpi":
-            other = by.get(("decomposed", s["workers"]))
+            other = by.get(("decomposed", s["workers"], "processes")) or \
+                by.get(("decomposed", s["workers"], ""))
         if other and other["wall_s"] and s["wall_s"]:
             s["vs_config"], s["vs_ratio"] = other["config"], s["wall_s"] / other["wall_s"]
             s["vs"] = "%.2f × %s" % (s["vs_ratio"], other["config"])
