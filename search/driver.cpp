@@ -26,7 +26,8 @@ struct SplitResult {
   std::size_t subproblems = 0;
 };
 
-/// The embarrassingly parallel search of thesis 4.1.3: expand the tree
+/// With a solution limit (whole-subproblem reports would overshoot it):
+/// the embarrassingly parallel search of thesis 4.1.3: expand the tree
 /// breadth-first (one space per open node) until there are at least
 /// split * threads subproblems or nothing left to expand, then solve the
 /// subproblems with sequential DFS engines on `threads` threads. The
@@ -92,9 +93,11 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
                        const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
   const unsigned want =
       opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
-  // Worker processes report whole subproblems: not with a solution limit.
+  // Several workers replay subproblems from roots of their own (see
+  // DecomposedJob::make_root); they report whole subproblems, so a solution
+  // limit uses the in-memory split below instead.
   if (opt.mpi || !opt.work_dir.empty() ||
-      (want > 1 && opt.parallel == ParallelMode::Processes && opt.limit == 0)) {
+      (want > 1 && opt.parallel != ParallelMode::GecodeStealing && opt.limit == 0)) {
     SearchStats st = opt.mpi ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
                              : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
     st.rules = resolve_rules(pb, model);

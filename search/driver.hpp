@@ -25,9 +25,11 @@ enum class ParallelMode {
   /// subproblems (thesis 4.1.3), then solve each with a sequential DFS in
   /// one of `threads` forked worker processes (search/process_pool.hpp:
   /// two threads of one process contend on Gecode's global memory locks).
-  /// The default; with a solution limit the threads below are used.
+  /// The default; with a solution limit the in-memory threads below are used.
   Processes,
-  /// The same split, solved on a pool of threads in this process.
+  /// The same split, solved on a pool of threads in this process, each
+  /// replaying subproblems from a root of its own; with a solution limit,
+  /// from subproblem spaces kept in memory (which share one root's data).
   Split,
   /// Gecode's parallel DFS with work stealing. In our measurements it
   /// sometimes loses solutions on this model (about 1 run in 25 with 8

@@ -234,3 +234,20 @@ TEST_CASE("search: a boundary with an odd number of quads has no mesh, at once")
   CHECK(f.stats.solutions == 0);
   CHECK(f.stats.nodes <= 1);
 }
+
+TEST_CASE("search: a solution limit with several threads stops at the limit") {
+  // With a limit the split search keeps subproblem spaces in memory and
+  // counts solutions as they come (whole-subproblem reports would overshoot).
+  const Problem pb = problem("block_3x1x1.mesh", 12, 6);  // 100 meshes
+  for (auto mode : {ParallelMode::Processes, ParallelMode::Split}) {
+    SearchOptions so;
+    so.threads = 2;
+    so.parallel = mode;
+    so.limit = 7;
+    const Found f = search_with(pb, {}, so);
+    CHECK(f.stats.solutions == 7);
+    CHECK(f.meshes.size() == 7);
+    CHECK_FALSE(f.stats.complete);
+    CHECK(f.stats.engine == "threads");
+  }
+}
