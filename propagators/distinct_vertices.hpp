@@ -10,13 +10,14 @@
 //
 // Why not Gecode's distinct: its value propagator takes a Gecode Region at
 // every propagation, and Regions come from one pool guarded by one global
-// mutex. With two search threads that lock cost about a quarter of the CPU
-// time (pyramid, V <= 11; see docs/benchmarks.md). This rule needs no
+// mutex, which two search threads in one process contend for (with the
+// heap-chunk locks, a third more CPU time per node; docs/model.md). This rule needs no
 // scratch memory, follows the slot under construction like the other rules
 // (one propagator, not one per slot) and prunes exactly what distinct(IPL_VAL)
 // prunes on that slot (the node counts are the same; tested).
 //
-// State: none beyond the frame; wakes on assignments.
+// State: none beyond the frame; wakes on assignments. Cost: at most 8 x 7
+// value removals per propagation.
 #pragma once
 
 #include "propagators/slot_propagator.hpp"
