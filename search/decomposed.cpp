@@ -66,7 +66,7 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
     plan_ = Plan{};
     plan_.fingerprint = opt_.fingerprint;
     if (root_->failed()) {
-      plan_.nodes = plan_.failures = 1;
+      plan_.failures = 1;  // as Gecode's DFS counts a failed root: no node
     } else {
       SubproblemSink::collect_into(&plan_.solutions);
       const std::size_t target = static_cast<std::size_t>(std::max(1u, opt_.split)) * std::max(1u, workers);
