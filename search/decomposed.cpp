@@ -94,18 +94,12 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
   for (const Solution& s : plan_.solutions) deliver(s);
   if (!dir.empty()) {
     journal_ = std::make_unique<Journal>(in_dir(dir, "journal"), plan_.subproblems.size(), &warnings_);
-    for (const SubproblemResult& r : journal_->records()) {
-      ++done_;
-      ++resumed_;
-      nodes_ += r.nodes;
-      failures_ += r.failures;
-      propagations_ += r.propagations;
-      depth_ = std::max<unsigned long>(depth_, plan_.subproblems[r.id].depth + r.depth);
-      for (const Solution& s : r.solutions) deliver(s);
-    }
+    for (const SubproblemResult& r : journal_->records()) add(r);
+    resumed_ = done_;
   }
   // What this run did not explore (a new plan's expansion is this run's work).
   nodes_resumed_ = nodes_ - (plan_read_ ? 0 : plan_.nodes);
+  work_start_ = Clock::now();
   return true;
 }
 
@@ -148,26 +142,57 @@ void DecomposedJob::deliver(const Solution& s) {
   if (cb_ && !cb_(index, s.hexes, s.interior)) halt_.store(true);
 }
 
-bool DecomposedJob::record(const SubproblemResult& r) {
-  std::lock_guard<std::mutex> lock(m_);
-  if (journal_) journal_->append(r);
+void DecomposedJob::add(const SubproblemResult& r) {
   ++done_;
   nodes_ += r.nodes;
   failures_ += r.failures;
   propagations_ += r.propagations;
   depth_ = std::max<unsigned long>(depth_, plan_.subproblems[r.id].depth + r.depth);
   for (const Solution& s : r.solutions) deliver(s);
+}
+
+bool DecomposedJob::record(const SubproblemResult& r) {
+  std::lock_guard<std::mutex> lock(m_);
+  if (journal_) journal_->append(r);
+  add(r);
   return !halt_.load();
+}
+
+bool DecomposedJob::record_line(const std::string& line, const std::string& from,
+                                std::string* error) {
+  SubproblemResult r;
+  if (!decode_record(line, &r) || r.id >= size()) {
+    if (error->empty()) *error = "a damaged result from " + from;
+    return false;
+  }
+  try {
+    return record(r);
+  } catch (const std::exception& e) {
+    if (error->empty()) *error = e.what();
+    return false;
+  }
+}
+
+Progress DecomposedJob::progress(Clock::time_point start, const DriverStop& live) const {
+  const SearchStats t = totals();
+  Progress p;
+  p.time_s = seconds_since(start);
+  p.nodes = t.nodes + live.nodes();
+  p.failures = t.failures + live.fails();
+  p.solutions = t.solutions;
+  p.subproblems = t.subproblems;
+  p.subproblems_done = t.subproblems_done;
+  p.nodes_resumed = nodes_resumed_;
+  const std::uint64_t now_done = t.subproblems_done - t.subproblems_resumed;
+  if (now_done > 0)
+    p.eta_s = seconds_since(work_start_) / static_cast<double>(now_done) *
+              static_cast<double>(t.subproblems - t.subproblems_done);
+  return p;
 }
 
 std::uint64_t DecomposedJob::done() const {
   std::lock_guard<std::mutex> lock(m_);
   return done_;
-}
-
-std::uint64_t DecomposedJob::solutions() const {
-  std::lock_guard<std::mutex> lock(m_);
-  return solutions_;
 }
 
 SearchStats DecomposedJob::totals() const {
@@ -207,29 +232,13 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
   std::mutex pm;
   std::condition_variable pcv;
   bool finished = false;
-  const Clock::time_point work_start = Clock::now();
-  const std::uint64_t done_at_start = job.done();
   std::thread reporter;
   if (ok && on_progress && opt.progress_every_s > 0) {
     reporter = std::thread([&] {
       std::unique_lock<std::mutex> lock(pm);
       while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
-                           [&] { return finished; })) {
-        Progress p;
-        p.time_s = seconds_since(start);
-        const SearchStats t = job.totals();
-        p.nodes = t.nodes + stop.nodes();
-        p.failures = t.failures + stop.fails();
-        p.solutions = t.solutions;
-        p.subproblems = t.subproblems;
-        p.subproblems_done = t.subproblems_done;
-        p.nodes_resumed = job.nodes_resumed();
-        const std::uint64_t now_done = t.subproblems_done - done_at_start;
-        if (now_done > 0)
-          p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
-                    static_cast<double>(t.subproblems - t.subproblems_done);
-        on_progress(p);
-      }
+                           [&] { return finished; }))
+        on_progress(job.progress(start, stop));
     });
   }
 

@@ -59,14 +59,20 @@ class DecomposedJob {
   /// Records a finished subproblem: journal, then the callback. Thread-safe.
   /// False if the callback asked to stop.
   bool record(const SubproblemResult& r);
+  /// Records a result line from a worker (process or MPI rank). False if
+  /// the search should stop: the callback asked to, or the line is damaged
+  /// or the journal cannot take it (then *error says why, if still empty).
+  /// `from` names the sender in the message.
+  bool record_line(const std::string& line, const std::string& from, std::string* error);
+
+  /// A progress report: the totals recorded so far, the nodes of `live`
+  /// engines (this process's threads), and the time left estimated from the
+  /// subproblems this run has finished since prepare().
+  Progress progress(Clock::time_point start, const DriverStop& live) const;
 
   /// Totals so far (plan + every record).
   SearchStats totals() const;
   std::uint64_t done() const;
-  std::uint64_t resumed() const { return resumed_; }
-  /// The nodes of the plan and of the records read at opening.
-  std::uint64_t nodes_resumed() const { return nodes_resumed_; }
-  std::uint64_t solutions() const;
   const std::vector<std::string>& warnings() const { return warnings_; }
   bool plan_read() const { return plan_read_; }
   const std::atomic<bool>& halt() const { return halt_; }
@@ -75,6 +81,9 @@ class DecomposedJob {
 
  private:
   void deliver(const Solution& s);
+  /// Adds a finished subproblem to the totals and hands on its solutions
+  /// (m_ held).
+  void add(const SubproblemResult& r);
 
   const Problem& pb_;
   const ModelOptions& model_;
@@ -86,7 +95,9 @@ class DecomposedJob {
   bool plan_read_ = false;
   std::unique_ptr<Journal> journal_;
   mutable std::mutex m_;  ///< the journal, the counts and the callback
-  std::uint64_t done_ = 0, resumed_ = 0, solutions_ = 0, nodes_resumed_ = 0;
+  std::uint64_t done_ = 0, resumed_ = 0, solutions_ = 0;
+  std::uint64_t nodes_resumed_ = 0;  ///< what earlier runs explored (plan and records)
+  Clock::time_point work_start_ = Clock::now();  ///< when prepare() ended
   std::uint64_t nodes_ = 0, failures_ = 0, propagations_ = 0;
   unsigned long depth_ = 0;
   int min_hexes_ = -1, min_interior_ = -1;

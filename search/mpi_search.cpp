@@ -94,8 +94,6 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
   const bool ok = job.prepare(static_cast<unsigned>(workers), stop);
   std::vector<std::uint64_t> todo;
   if (ok) todo = job.pending();
-  const std::uint64_t done_at_start = job.done();
-  const auto work_start = Clock::now();
   std::size_t next = 0;
   int stopped_workers = 0, busy = 0;
   bool stopping = !ok;
@@ -118,20 +116,7 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
     if (on_progress && opt.progress_every_s > 0 &&
         seconds_since(last_progress) >= opt.progress_every_s) {
       last_progress = Clock::now();
-      const SearchStats t = job.totals();
-      Progress p;
-      p.nodes = t.nodes;
-      p.failures = t.failures;
-      p.solutions = t.solutions;
-      p.time_s = seconds_since(start);
-      p.subproblems = t.subproblems;
-      p.subproblems_done = t.subproblems_done;
-      p.nodes_resumed = job.nodes_resumed();
-      const std::uint64_t now_done = t.subproblems_done - done_at_start;
-      if (now_done > 0)
-        p.eta_s = seconds_since(work_start) / static_cast<double>(now_done) *
-                  static_cast<double>(t.subproblems - t.subproblems_done);
-      on_progress(p);
+      on_progress(job.progress(start, stop));
     }
     auto s = world.iprobe(mpi::any_source, mpi::any_tag);
     if (!s) {
@@ -150,18 +135,7 @@ SearchStats master(const mpi::communicator& world, DecomposedJob& job, const Sea
         std::string line;
         world.recv(w, Result, line);
         --busy;
-        SubproblemResult r;
-        if (!decode_record(line, &r) || r.id >= job.size()) {
-          if (error.empty()) error = "MPI master: a damaged result from rank " + std::to_string(w);
-          stopping = true;
-        } else {
-          try {
-            if (!job.record(r)) stopping = true;
-          } catch (const std::exception& e) {
-            if (error.empty()) error = e.what();
-            stopping = true;
-          }
-        }
+        if (!job.record_line(line, "MPI rank " + std::to_string(w), &error)) stopping = true;
         break;
       }
       case Aborted: {

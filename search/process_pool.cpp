@@ -210,22 +210,13 @@ void ProcessPool::run(const std::vector<std::uint64_t>& todo) {
         line = w.buf.substr(0, nl + 1);
         w.buf.erase(0, nl + 1);
         w.busy = false;
-        SubproblemResult r;
         if (line.rfind("aborted ", 0) == 0) {
           stopping = true;
         } else if (line.rfind("error ", 0) == 0) {
           if (error.empty()) error = "a worker process: " + line.substr(6, line.size() - 7);
           stopping = true;
-        } else if (!decode_record(line, &r) || r.id >= job_.size()) {
-          if (error.empty()) error = "a damaged result from a worker process";
+        } else if (!job_.record_line(line, "a worker process", &error)) {
           stopping = true;
-        } else {
-          try {
-            if (!job_.record(r)) stopping = true;
-          } catch (const std::exception& e) {
-            if (error.empty()) error = e.what();
-            stopping = true;
-          }
         }
         hand_out(w);
       }
