@@ -2,15 +2,12 @@
 #include "app/job.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-#include <boost/crc.hpp>
-
 #include "mesh/io.hpp"
+#include "search/journal.hpp"
 
 namespace hexcp::app {
 
@@ -18,20 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string crc_hex(const std::string& bytes) {
-  boost::crc_32_type c;
-  c.process_bytes(bytes.data(), bytes.size());
-  std::ostringstream s;
-  s << std::hex << std::setw(8) << std::setfill('0') << c.checksum();
-  return s.str();
-}
+using detail::crc32_hex;
 
 std::string slurp(const std::string& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error(file + ": cannot read");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  std::string bytes;
+  if (!detail::read_file(file, &bytes)) throw std::runtime_error(file + ": cannot read");
+  return bytes;
 }
 
 std::string job_file(const std::string& dir) { return (fs::path(dir) / "job").string(); }
@@ -76,7 +65,7 @@ Job create_job(const std::string& dir, const po::parsed_options& parsed, const s
     body << "arg " << a << "\n";
   }
   const std::string text = body.str();
-  write_atomically(job_file(dir), [&](std::ostream& o) { o << text << "crc " << crc_hex(text) << "\n"; });
+  write_atomically(job_file(dir), [&](std::ostream& o) { o << text << "crc " << crc32_hex(text) << "\n"; });
   return read_job(dir);
 }
 
@@ -88,7 +77,7 @@ Job read_job(const std::string& dir) {
   const std::string all = slurp(file);
   const auto last = all.rfind("crc ");
   if (last == std::string::npos || (last > 0 && all[last - 1] != '\n') ||
-      all.substr(last) != "crc " + crc_hex(all.substr(0, last)) + "\n")
+      all.substr(last) != "crc " + crc32_hex(all.substr(0, last)) + "\n")
     throw std::runtime_error(file + ": the job file is damaged (checksum mismatch)");
   std::istringstream in(all.substr(0, last));
   std::string line;
@@ -110,7 +99,7 @@ Job read_job(const std::string& dir) {
   }
   if (job.args.empty()) throw std::runtime_error(file + ": the job has no boundary");
   const std::string boundary = (fs::path(dir) / job.args[0]).string();
-  job.fingerprint = crc_hex(all) + crc_hex(slurp(boundary));
+  job.fingerprint = crc32_hex(all) + crc32_hex(slurp(boundary));
   job.args[0] = boundary;
   return job;
 }

@@ -20,20 +20,8 @@ namespace hexcp::detail {
 
 namespace {
 
-std::uint32_t crc32(const char* p, std::size_t n) {
-  boost::crc_32_type c;
-  c.process_bytes(p, n);
-  return c.checksum();
-}
-
-std::string hex8(std::uint32_t x) {
-  std::ostringstream s;
-  s << std::hex << std::setw(8) << std::setfill('0') << x;
-  return s.str();
-}
-
 /// "BODY CRC\n" with the checksum of BODY.
-std::string seal(const std::string& body) { return body + " " + hex8(crc32(body.data(), body.size())) + "\n"; }
+std::string seal(const std::string& body) { return body + " " + crc32_hex(body) + "\n"; }
 
 /// The body of a sealed line, or false if the line is cut short or damaged.
 bool unseal(const std::string& line, std::string* body) {
@@ -43,7 +31,7 @@ bool unseal(const std::string& line, std::string* body) {
   const auto sp = l.rfind(' ');
   if (sp == std::string::npos || l.size() - sp - 1 != 8) return false;
   *body = l.substr(0, sp);
-  return hex8(crc32(body->data(), body->size())) == l.substr(sp + 1);
+  return crc32_hex(*body) == l.substr(sp + 1);
 }
 
 void put_solution(std::ostream& o, const Solution& s) {
@@ -75,6 +63,34 @@ double now_s() {
 }
 
 }  // namespace
+
+std::string crc32_hex(const std::string& bytes) {
+  boost::crc_32_type c;
+  c.process_bytes(bytes.data(), bytes.size());
+  std::ostringstream s;
+  s << std::hex << std::setw(8) << std::setfill('0') << c.checksum();
+  return s.str();
+}
+
+bool read_file(const std::string& file, std::string* bytes) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) return false;
+  std::stringstream ss;
+  ss << f.rdbuf();
+  *bytes = ss.str();
+  return true;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t off = 0;
+  while (off < bytes.size()) {
+    const ssize_t k = ::write(fd, bytes.data() + off, bytes.size() - off);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    off += static_cast<std::size_t>(k);
+  }
+  return true;
+}
 
 std::string encode_record(const SubproblemResult& r) {
   std::ostringstream o;
@@ -137,16 +153,13 @@ void write_plan(const std::string& file, const Plan& plan) {
   for (std::size_t i = 0; i < plan.subproblems.size(); ++i) o << encode_subproblem(i, plan.subproblems[i]);
   const std::string body = o.str();
   write_atomically(file, [&](std::ostream& out) {
-    out << body << "crc " << hex8(crc32(body.data(), body.size())) << "\n";
+    out << body << "crc " << crc32_hex(body) << "\n";
   });
 }
 
 bool read_plan(const std::string& file, Plan* plan) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) return false;
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string all = ss.str();
+  std::string all;
+  if (!read_file(file, &all)) return false;
   auto damaged = [&](const std::string& why) {
     return std::runtime_error(file + ": the plan is damaged (" + why +
                               "); delete it and the journal beside it to start the job again");
@@ -156,7 +169,7 @@ bool read_plan(const std::string& file, Plan* plan) {
   const auto last = all.rfind("\ncrc ", all.size() - 2);
   if (last == std::string::npos) throw damaged("no checksum line");
   const std::string body = all.substr(0, last + 1);
-  if (all.substr(last + 1) != "crc " + hex8(crc32(body.data(), body.size())) + "\n")
+  if (all.substr(last + 1) != "crc " + crc32_hex(body) + "\n")
     throw damaged("checksum mismatch");
   std::istringstream in(body);
   std::string line;
@@ -201,11 +214,8 @@ Journal::Journal(std::string file, std::size_t subproblems, std::vector<std::str
     : file_(std::move(file)), done_(subproblems, false) {
   bool rewrite = false;
   {
-    std::ifstream f(file_, std::ios::binary);
-    if (f) {
-      std::stringstream ss;
-      ss << f.rdbuf();
-      const std::string all = ss.str();
+    std::string all;
+    if (read_file(file_, &all)) {
       std::size_t pos = 0;
       int lineno = 0;
       while (pos < all.size()) {
@@ -249,14 +259,8 @@ Journal::~Journal() {
 }
 
 void Journal::append(const SubproblemResult& r) {
-  const std::string line = encode_record(r);
-  std::size_t off = 0;
-  while (off < line.size()) {
-    const ssize_t k = ::write(fd_, line.data() + off, line.size() - off);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) throw std::runtime_error(file_ + ": cannot append to the journal: " + std::strerror(errno));
-    off += static_cast<std::size_t>(k);
-  }
+  if (!write_all(fd_, encode_record(r)))
+    throw std::runtime_error(file_ + ": cannot append to the journal: " + std::strerror(errno));
   if (r.id < done_.size()) done_[r.id] = true;
   if (now_s() - last_sync_ >= 1.0) sync();
 }

@@ -43,6 +43,15 @@ struct Plan {
   std::vector<Path> subproblems;
 };
 
+/// The CRC-32 of `bytes` as 8 hex digits (the checksum of every line and
+/// file of a work directory).
+std::string crc32_hex(const std::string& bytes);
+/// The whole file; false if it cannot be opened.
+bool read_file(const std::string& file, std::string* bytes);
+/// Writes all of `bytes` to fd (retrying short writes and EINTR); false on
+/// an error (errno says which).
+bool write_all(int fd, const std::string& bytes);
+
 /// A record as one line (ending in '\n') with its checksum.
 std::string encode_record(const SubproblemResult& r);
 /// Reads a record; false if the line is cut short, damaged or malformed.

@@ -17,17 +17,6 @@ namespace hexcp::detail {
 
 namespace {
 
-bool write_all(int fd, const std::string& s) {
-  std::size_t off = 0;
-  while (off < s.size()) {
-    const ssize_t k = ::write(fd, s.data() + off, s.size() - off);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    off += static_cast<std::size_t>(k);
-  }
-  return true;
-}
-
 /// Reads one line (with its '\n') from fd into *line, buffering in *buf;
 /// false at the end of the input.
 bool read_line(int fd, std::string* buf, std::string* line) {
