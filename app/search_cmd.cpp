@@ -32,9 +32,10 @@ int launcher_rank() {
 }
 
 /// `--resume DIR [run options]`: the job's arguments from DIR/job, then
-/// the run options given now, then --work-dir DIR. False (with a message)
-/// if the arguments do not fit.
-bool resume_args(const std::vector<std::string>& args, std::vector<std::string>* out) {
+/// the run options given now, then --work-dir DIR, and the job's
+/// fingerprint. False (with a message) if the arguments do not fit.
+bool resume_args(const std::vector<std::string>& args, std::vector<std::string>* out,
+                 std::string* fingerprint) {
   std::string dir;
   std::vector<std::string> rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -71,6 +72,7 @@ bool resume_args(const std::vector<std::string>& args, std::vector<std::string>*
   try {
     Job job = read_job(dir);
     *out = job.args;
+    *fingerprint = job.fingerprint;
   } catch (const std::exception& e) {
     std::cerr << "hexcp search: " << e.what() << "\n";
     return false;
@@ -88,7 +90,8 @@ int cmd_search(const std::vector<std::string>& given) {
   bool resuming = false;
   for (const std::string& a : given)
     if (a == "--resume" || a.rfind("--resume=", 0) == 0) resuming = true;
-  if (resuming && !resume_args(given, &args)) return exit_usage;
+  std::string resumed_fingerprint;
+  if (resuming && !resume_args(given, &args, &resumed_fingerprint)) return exit_usage;
   po::options_description desc("options");
   std::string file, out_dir;
   int max_hexes = -1, max_interior = -1;
@@ -177,8 +180,8 @@ int cmd_search(const std::vector<std::string>& given) {
         const po::parsed_options parsed =
             po::command_line_parser(args).options(desc).positional(pos).run();
         so.fingerprint = create_job(work_dir, parsed, file).fingerprint;
-      } else if (!worker) {
-        so.fingerprint = read_job(work_dir).fingerprint;
+      } else {
+        so.fingerprint = resumed_fingerprint;
       }
     } catch (const std::exception& e) {
       std::cerr << "hexcp search: " << e.what() << "\n";
