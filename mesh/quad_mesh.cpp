@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "mesh/error.hpp"
+#include "mesh/graph.hpp"
 
 namespace hexcp {
 
@@ -239,24 +240,8 @@ QuadMesh QuadMesh::from_data(const MeshData& d) {
   for (auto& c : m.components_) {
     c.euler = static_cast<int>(c.vertices.size()) - c.num_edges + static_cast<int>(c.quads.size());
     c.genus = (2 - c.euler) / 2;
-    // BFS 2-colouring.
-    bool ok = true;
     std::vector<int> col(nv, -1);
-    std::queue<int> todo;
-    col[c.vertices[0]] = 0;
-    todo.push(c.vertices[0]);
-    while (!todo.empty()) {
-      int v = todo.front();
-      todo.pop();
-      for (int w : adj[v]) {
-        if (col[w] < 0) {
-          col[w] = 1 - col[v];
-          todo.push(w);
-        } else if (col[w] == col[v]) {
-          ok = false;
-        }
-      }
-    }
+    const bool ok = two_colour(adj, c.vertices[0], col);
     c.bipartite = ok;
     if (ok)
       for (int v : c.vertices) m.colouring_[v] = col[v];

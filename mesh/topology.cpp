@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <queue>
 #include <set>
 
+#include "mesh/graph.hpp"
 #include "mesh/hex_pattern.hpp"
 
 namespace hexcp {
@@ -24,24 +24,8 @@ bool mesh_is_bipartite(const std::vector<Hex>& hexes, int num_vertices) {
       adj[v].push_back(u);
     }
   std::vector<int> col(num_vertices, -1);
-  for (int s = 0; s < num_vertices; ++s) {
-    if (col[s] >= 0) continue;
-    col[s] = 0;
-    std::queue<int> todo;
-    todo.push(s);
-    while (!todo.empty()) {
-      const int v = todo.front();
-      todo.pop();
-      for (int w : adj[v]) {
-        if (col[w] < 0) {
-          col[w] = 1 - col[v];
-          todo.push(w);
-        } else if (col[w] == col[v]) {
-          return false;
-        }
-      }
-    }
-  }
+  for (int s = 0; s < num_vertices; ++s)
+    if (col[s] < 0 && !two_colour(adj, s, col)) return false;
   return true;
 }
 
