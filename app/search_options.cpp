@@ -64,12 +64,13 @@ void add_rule_options(po::options_description& desc) {
       "value-order", po::value<std::string>()->default_value(branch::value_orders().front()->name()),
       ("order of candidate labels: " + names_of(branch::value_orders())).c_str())(
       "precedence", po::value<std::string>()->default_value("builtin"),
-      "interior-label symmetry breaking: builtin (in the brancher)|gecode (precede())|none")(
-      "no-front-bound", "do not fail when the slots left cannot close the front")(
+      "interior-label symmetry breaking: builtin (in the brancher)|propagator (InteriorPrecedence)|"
+      "gecode (precede() per hexahedron)|none")(
+      "no-front-bound", "only the limit H: do not prune when the hexahedra left cannot close the front")(
       "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
-      "gecode-distinct", "distinct vertices with Gecode's distinct() per slot instead of the "
+      "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
                          "DistinctVertices rule (same pruning; for measurements)")(
       "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
       "no-homology", "drop the Z2-homology rule")(
@@ -121,16 +122,16 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
       mo->forbidden_edges.emplace_back(a - 1, b - 1);
     }
   const std::string precedence = vm["precedence"].as<std::string>();
-  if (precedence == "builtin") {
-    mo->builtin_precedence = true;
-  } else if (precedence == "gecode") {
-    mo->builtin_precedence = false;
-    mo->gecode_precede = true;
-  } else if (precedence == "none") {
-    mo->builtin_precedence = false;
-  } else {
-    return bad("--precedence must be builtin, gecode or none");
-  }
+  if (precedence == "builtin")
+    mo->precedence = Precedence::Builtin;
+  else if (precedence == "propagator")
+    mo->precedence = Precedence::Propagator;
+  else if (precedence == "gecode")
+    mo->precedence = Precedence::Gecode;
+  else if (precedence == "none")
+    mo->precedence = Precedence::None;
+  else
+    return bad("--precedence must be builtin, propagator, gecode or none");
   mo->vertex_order = vm["vertex-order"].as<std::string>();
   mo->value_order = vm["value-order"].as<std::string>();
   if (!branch::find_vertex_order(mo->vertex_order))

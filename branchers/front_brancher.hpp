@@ -1,29 +1,32 @@
 // hexcp — branchers: FrontBrancher, the advancing-front brancher (thesis,
 // 4.1.1 Algorithm 1 and 4.1.2, "Advancing-front construction").
 //
-// Hexahedra are built one slot at a time. When the slot under
-// construction is empty, the brancher glues it to a quad of the front (a
-// FrontHeuristic picks which): a one-alternative choice that fixes v0..v3
-// to the quad, so that face (v0, v3, v2, v1) is the quad with the
-// orientation the front wants. It then branches on the other four vertices,
-// one at a time (smallest domain first), one alternative per candidate
-// label; with built-in precedence the candidates are the labels already
-// used and only the next fresh interior label. An empty front is a
-// solution: it is handed to the SolutionSink and the node fails, so that
-// parallel workers never pause on a solution (see docs/model.md). A front
-// left with all slots used is a failure; with the front bound, so is a
-// front of more than 6 quads per slot left (each hexahedron removes at most
-// 6 quads from the front: sound for every domain). With the front look-ahead,
-// so is a front quad that no hexahedron can be glued to: one of its four free
-// vertices has no candidate left among the labels used and the next fresh
-// one, by the pair relations (sound for every domain: the relations only
-// grow, and a label created later has no relation now, so the fresh label
-// stands for it).
+// Hexahedra are built one at a time, and only the one under construction is
+// variables. When there is none, or it is complete, the brancher
+//  - folds the complete hexahedron into the space's partial-mesh state
+//    (propagators/mesh_state.hpp): its faces close or open front quads;
+//  - if the front is empty, reports the mesh to the SolutionSink and fails
+//    the node (a one-alternative solution choice), so that parallel workers
+//    never pause on a solution;
+//  - otherwise glues a new hexahedron to a front quad chosen by a
+//    FrontHeuristic (a one-alternative choice): its commit has the model
+//    create the 8 variables v0..v7 and post its rules on them (HexRules),
+//    with v0..v3 fixed to the quad so that face (v0, v3, v2, v1) is the quad
+//    with the orientation the front wants.
+// Otherwise it branches on a free vertex (the VertexOrder picks which), one
+// alternative per candidate label, in the ValueOrder's order; with built-in
+// precedence the candidates are the labels already used and only the next
+// fresh one (symmetry/interior_precedence.hpp).
 //
-// State (copied with the space): the front (a QuadTable), the relations
-// when the heuristic reads them, the completed hexahedra and the next
-// fresh label. status() folds the slots completed by propagation into it;
-// commit() depends only on the choice, as recomputation requires.
+// The brancher only branches: every pruning, the hexahedron limit and the
+// front bound included, is a rule (propagators/). Its choices hold what
+// their commit needs, so that commit depends on the choice alone, as
+// recomputation and the decomposed searches require: a glue choice also
+// carries the hexahedron it follows, which its commit folds in if the space
+// has not (a replayed path commits without propagating in between).
+//
+// State: the handle of the partial-mesh state, the 8 views of the
+// hexahedron under construction and its index; all else is the state's.
 #pragma once
 
 #include <gecode/int.hh>
@@ -31,24 +34,31 @@
 #include "branchers/front_heuristic.hpp"
 #include "branchers/solution_sink.hpp"
 #include "branchers/vertex_order.hpp"
-#include "mesh/problem.hpp"
+#include "propagators/hex_rule.hpp"
 
 namespace hexcp::branch {
 
+/// How the model starts each new hexahedron (model/hex_space.cpp).
+class HexRules : public prop::GluedRules {
+ public:
+  /// Creates the 8 variables of hexahedron k, v0..v3 fixed to g, v4..v7
+  /// over the labels a new hexahedron may take that the rules allow given
+  /// g, and posts the rules on them (the space may then be failed).
+  virtual prop::HexVars start(Gecode::Space& home, const prop::MeshStateHandle& s, int k,
+                              const prop::Glued& g) const = 0;
+};
 
 struct FrontBrancherOptions {
   const FrontHeuristic* heuristic = nullptr;  ///< default: the first registered
   bool builtin_precedence = true;  ///< offer only the next fresh interior label
-  bool front_bound = true;         ///< fail when 6 * (slots left) < front size
-  /// Fail when some front quad has a free vertex without candidates.
-  bool front_lookahead = true;
   const VertexOrder* vertex_order = nullptr;  ///< default: the first registered
   const ValueOrder* value_order = nullptr;    ///< default: the first registered
   SolutionSink* sink = nullptr;    ///< receives every solution (required)
+  const HexRules* rules = nullptr; ///< posted on every hexahedron (required; outlives the search)
+  int slots = 0;                   ///< the most hexahedra (Problem::slots())
 };
 
-/// Posts the front brancher on the slot variables x (8 per slot).
-void front_brancher(Gecode::Home home, const Gecode::IntVarArgs& x, const Problem& pb,
-                    const FrontBrancherOptions& opt);
+/// Posts the front brancher on the space's partial-mesh state.
+void front_brancher(Gecode::Home home, const prop::MeshStateHandle& s, const FrontBrancherOptions& opt);
 
 }  // namespace hexcp::branch

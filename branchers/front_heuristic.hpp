@@ -2,30 +2,26 @@
 //
 // Any choice is complete: every quad of the front is covered by exactly one
 // hexahedron of every completion, so gluing the next hexahedron to any one
-// of them misses nothing. A heuristic must be a function of the partial
-// mesh alone (the front, the relations, the labels used), so that every
-// mesh is built in exactly one order. Adding one: a class here and one line
-// in front_heuristics() (front_heuristic.cpp).
+// of them misses nothing. A heuristic must be a function of the partial mesh
+// alone (the front, the relations, the labels used; mesh/partial_mesh.hpp),
+// so that every mesh is built in exactly one order. Adding one: a class in
+// front_heuristic.cpp and one line in front_heuristics().
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "mesh/pair_relations.hpp"
-#include "mesh/problem.hpp"
-#include "mesh/quad_table.hpp"
+#include "mesh/partial_mesh.hpp"
 
 namespace hexcp::branch {
 
 /// What a heuristic may look at.
 struct FrontState {
-  const Problem& problem;
-  const QuadTable& front;         ///< open quads are the front
-  const PairRelations* relations; ///< null unless needs_relations()
-  int next_fresh;                 ///< the label a new interior vertex would get
-  /// If not null: for each quad, the fewest candidates of its free
-  /// vertices (min of glue_candidates), -1 for closed quads.
-  const int* min_candidates = nullptr;
+  const PartialMesh& mesh;  ///< its front() records, oldest first (open or closed)
+  /// If not null (needs_scores()): for each open front record, the fewest
+  /// candidates of the free vertices of a hexahedron glued to it
+  /// (mesh/glue_candidates.hpp).
+  const int* scores = nullptr;
 };
 
 class FrontHeuristic {
@@ -33,9 +29,9 @@ class FrontHeuristic {
   virtual ~FrontHeuristic() = default;
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
-  /// True if select() reads FrontState::relations.
-  virtual bool needs_relations() const { return false; }
-  /// An open quad of s.front (there is at least one).
+  /// True if select() reads FrontState::scores.
+  virtual bool needs_scores() const { return false; }
+  /// The index of an open record of s.mesh.front() (there is at least one).
   virtual int select(const FrontState& s) const = 0;
 };
 
@@ -43,12 +39,5 @@ class FrontHeuristic {
 const std::vector<const FrontHeuristic*>& front_heuristics();
 /// The heuristic called `name`, or null.
 const FrontHeuristic* find_front_heuristic(const std::string& name);
-
-/// Number of candidates of each free vertex v4..v7 of a hexahedron glued to
-/// open quad q (existing labels and one fresh one, minus those the pair
-/// relations rule out), as used by "fewest".
-std::array<int, 4> glue_candidates(const FrontState& s, int q);
-/// The smallest of glue_candidates(s, q) (s.min_candidates[q] when given).
-int fewest_candidates(const FrontState& s, int q);
 
 }  // namespace hexcp::branch

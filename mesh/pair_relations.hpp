@@ -1,7 +1,14 @@
 // hexcp — mesh core: the three pair relations of a partial mesh (thesis,
-// 4.1.2): E (edges), D_Q (quad diagonals) and D_H (interior diagonals of
-// hexahedra), as rows of bits over the vertex labels, in one block of
-// 3 * n * W words owned by the caller.
+// 4.1.2 and 5.1.3): E (edges), D_Q (quad diagonals) and D_H (interior
+// diagonals of hexahedra), as rows of bits over the vertex labels, in
+// memory owned by the caller: for each label its E, D_Q and D_H rows side
+// by side (3 * w words a label), so that a state that gains labels grows by
+// appending rows.
+//
+// In a valid combinatorial mesh the three relations are pairwise disjoint
+// and no two hexahedra share an interior diagonal; forbidden_into() gives,
+// for one vertex of a new hexahedron and a pair kind of the cube, the labels
+// the other vertex of the pair cannot take.
 #pragma once
 
 #include "mesh/hex_pattern.hpp"
@@ -15,33 +22,40 @@ class PairRelations {
  public:
   enum Rel { E = 0, DQ = 1, DH = 2 };
 
-  static std::size_t size_words(const Problem& pb) {
-    return 3u * static_cast<std::size_t>(pb.labels()) * pb.words();
-  }
+  /// Words for labels 0..n-1 of rows of w words.
+  static std::size_t size_words(int n, int w) { return 3u * static_cast<std::size_t>(n) * w; }
+  static std::size_t size_words(const Problem& pb) { return size_words(pb.labels(), pb.words()); }
 
-  /// A view on `mem` (size_words(pb) words).
+  /// A view on `mem` (size_words(n, w) words): labels 0..n-1.
   PairRelations(bits::Word* mem, int n, int w) : mem_(mem), n_(n), w_(w) {}
 
-  /// Sets the relations of the boundary alone: E = its edges, D_Q = its quad
-  /// diagonals, D_H empty.
+  /// Sets labels 0..n-1 to the relations of the boundary alone: E = its
+  /// edges, D_Q = its quad diagonals, D_H empty (w must be pb.words()).
   void init(const Problem& pb) {
-    const std::size_t rows = static_cast<std::size_t>(n_) * w_;
-    bits::copy(mem_ + E * rows, pb.boundary_edges(), static_cast<int>(rows));
-    bits::copy(mem_ + DQ * rows, pb.boundary_diagonals(), static_cast<int>(rows));
-    bits::clear(mem_ + DH * rows, static_cast<int>(rows));
+    for (int v = 0; v < n_; ++v) {
+      bits::Word* r = mem_ + static_cast<std::size_t>(v) * 3 * w_;
+      if (v < pb.labels()) {
+        bits::copy(r + E * w_, pb.boundary_edges() + static_cast<std::size_t>(v) * w_, w_);
+        bits::copy(r + DQ * w_, pb.boundary_diagonals() + static_cast<std::size_t>(v) * w_, w_);
+      } else {
+        bits::clear(r, 2 * w_);
+      }
+      bits::clear(r + DH * w_, w_);
+    }
   }
 
   const bits::Word* row(Rel r, int v) const {
-    return mem_ + (static_cast<std::size_t>(r) * n_ + v) * w_;
+    return mem_ + (static_cast<std::size_t>(v) * 3 + r) * w_;
   }
   bool has(Rel r, int a, int b) const { return bits::test(row(r, a), b); }
 
-  /// Adds the 28 pairs of hexahedron h.
+  /// Adds the 28 pairs of hexahedron h (its labels must be below n).
   void add_hex(const Hex& h) {
     for (int i = 0; i < 8; ++i)
       for (int j = i + 1; j < 8; ++j) {
-        Rel r = rel_of(cube::kind[i][j]);
-        bits::set_pair(mem_ + static_cast<std::size_t>(r) * n_ * w_, w_, h[i], h[j]);
+        const Rel r = rel_of(cube::kind[i][j]);
+        bits::set(at(r, h[i]), h[j]);
+        bits::set(at(r, h[j]), h[i]);
       }
   }
 
@@ -60,6 +74,7 @@ class PairRelations {
   }
 
  private:
+  bits::Word* at(Rel r, int v) { return mem_ + (static_cast<std::size_t>(v) * 3 + r) * w_; }
   bits::Word* mem_;
   int n_, w_;
 };

@@ -28,21 +28,31 @@ class Problem {
   static constexpr int max_slots = 4096;
 
   /// Throws InputError if the limits are negative or beyond the model.
-  Problem(QuadMesh boundary, Limits limits);
+  /// With `tight_labels` false, labels() is nb + V and slots() min(H,
+  /// pair bound of nb + V): the plain universe, for testing the bounds.
+  Problem(QuadMesh boundary, Limits limits, bool tight_labels = true);
 
   const QuadMesh& boundary() const { return boundary_; }
   Limits limits() const { return limits_; }
   int nb() const { return nb_; }       ///< boundary vertices
-  int labels() const { return n_; }    ///< nb + V
-  int words() const { return w_; }     ///< words per row of bits
+  /// The label universe: nb + interior_bound(); no mesh within the limits
+  /// uses a label outside 0..labels()-1.
+  int labels() const { return n_; }
+  int words() const { return w_; }     ///< words per row of bits over labels()
+  /// At most this many interior vertices in a mesh within the limits:
+  /// min(V, 4 (slots() - 1)) (0 without slots), see label_bound_proof().
+  int interior_bound() const { return n_ - nb_; }
+  /// Why interior_bound() is sound, for reports and docs.
+  static const char* label_bound_proof();
   int num_boundary_quads() const { return boundary_.num_quads(); }
 
-  /// Hexahedron slots of the model: min(H, pair_bound()).
+  /// At most this many hexahedra in a mesh within the limits:
+  /// min(H, pair_bound()).
   int slots() const { return slots_; }
   /// A sound upper bound on the number of hexahedra of any valid mesh with
-  /// at most n vertices. Edges, quad diagonals and interior diagonals are
-  /// pairwise disjoint sets of vertex pairs; a mesh with h hexahedra has 4h
-  /// interior diagonals, (6h + Fb)/2 quads with 2 diagonals each, and at
+  /// at most labels() vertices. Edges, quad diagonals and interior diagonals
+  /// are pairwise disjoint sets of vertex pairs; a mesh with h hexahedra has
+  /// 4h interior diagonals, (6h + Fb)/2 quads with 2 diagonals each, and at
   /// least the Eb boundary edges, so 10h + Fb + Eb <= n(n-1)/2.
   int pair_bound() const { return pair_bound_; }
 
@@ -56,6 +66,9 @@ class Problem {
   const std::vector<std::string>& obstructions() const { return obstructions_; }
 
  private:
+  void set_universe(bool tight_labels);
+  void set_boundary_rows();
+
   QuadMesh boundary_;
   Limits limits_;
   int nb_ = 0, n_ = 0, w_ = 1, slots_ = 0, pair_bound_ = 0;

@@ -3,12 +3,17 @@
 
 #include <gecode/minimodel.hh>
 
+#include <stdexcept>
+
 #include "mesh/error.hpp"
 #include "propagators/bipartite.hpp"
+#include "propagators/bit_ranges.hpp"
+#include "propagators/distinct_vertices.hpp"
 #include "propagators/edge_diagonal_disjoint.hpp"
 #include "propagators/face_match.hpp"
-#include "propagators/distinct_vertices.hpp"
 #include "propagators/forbidden_edges.hpp"
+#include "propagators/front_bound.hpp"
+#include "propagators/front_lookahead.hpp"
 #include "propagators/z2_homology.hpp"
 #include "symmetry/interior_precedence.hpp"
 
@@ -16,12 +21,84 @@ using namespace Gecode;
 
 namespace hexcp {
 
+namespace {
+
+const char* precedence_name(Precedence p) {
+  switch (p) {
+    case Precedence::Builtin: return "fresh-label-precedence";
+    case Precedence::Propagator: return "interior-precedence";
+    case Precedence::Gecode: return "gecode-precede";
+    case Precedence::None: break;
+  }
+  return nullptr;
+}
+
+/// The rules posted on every hexahedron, as the options chose them.
+class ModelRules : public SharedHandle::Object, public branch::HexRules {
+ public:
+  ModelRules(const Problem& pb, const RuleSet& r, const ModelOptions& opt)
+      : pb_(pb), r_(r), forbidden_(opt.forbidden_edges) {}
+
+  prop::HexVars start(Space& home, const prop::MeshStateHandle& s, int k, const prop::Glued& g) const override {
+    const PartialMesh& m = s.mesh();
+    const int w = m.words(), limit = m.label_limit();
+    bits::Word forb[4 * bits::words_for(Problem::max_labels)];
+    bits::clear(forb, 4 * w);
+    glued(m, g, forb);
+    prop::HexVars x(8);
+    for (int i = 0; i < 4; ++i) x[i] = IntVar(home, g[i], g[i]);
+    for (int j = 0; j < 4; ++j) {
+      x[4 + j] = IntVar(home, 0, limit - 1);
+      prop::BitRanges it(forb + static_cast<std::size_t>(j) * w, limit);
+      if (me_failed(Int::IntView(x[4 + j]).minus_r(home, it, false))) {
+        home.fail();
+        return x;
+      }
+    }
+    post(home, x, s, k);
+    return x;
+  }
+
+  /// The free vertices' initial domains: what the rules rule out from v0..v3 alone.
+  void glued(const PartialMesh& m, const prop::Glued& g, prop::GluedRows forb) const override {
+    if (!r_.gecode_distinct) prop::DistinctVertices::glued(m, g, forb);
+    prop::EdgeDiagonalDisjoint::glued(m, g, forb);
+    prop::FaceMatch::glued(m, g, forb);
+    if (r_.bipartite) prop::Bipartite::glued(m, g, forb);
+  }
+
+
+ private:
+  void post(Space& home, const prop::HexVars& x, const prop::MeshStateHandle& s, int k) const {
+    using namespace prop;
+    if (r_.gecode_distinct)
+      distinct(home, x, IPL_VAL);
+    else
+      GECODE_ES_FAIL(DistinctVertices::post(home, x, s, k));
+    GECODE_ES_FAIL(EdgeDiagonalDisjoint::post(home, x, s, k));
+    GECODE_ES_FAIL(FaceMatch::post(home, x, s, k));
+    GECODE_ES_FAIL(FrontBound::post(home, x, s, k, pb_.slots(), r_.front_bound));
+    if (r_.front_lookahead) GECODE_ES_FAIL(FrontLookahead::post(home, x, s, k));
+    if (r_.bipartite) GECODE_ES_FAIL(Bipartite::post(home, x, s, k));
+    if (r_.homology) GECODE_ES_FAIL(Z2Homology::post(home, x, s, k));
+    if (r_.precedence == Precedence::Propagator) GECODE_ES_FAIL(sym::InteriorPrecedence::post(home, x, s, k));
+    if (r_.precedence == Precedence::Gecode) sym::post_gecode_precedence(home, x, s);
+    if (r_.forbidden_edges) GECODE_ES_FAIL(ForbiddenEdges::post(home, x, s, k, forbidden_));
+  }
+
+  const Problem& pb_;
+  RuleSet r_;
+  const prop::LabelPairs& forbidden_;
+};
+
+}  // namespace
+
 std::vector<std::string> RuleSet::names() const {
-  std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match"};
+  std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match", "hex-limit"};
   if (front_bound) r.push_back("front-bound");
   if (front_lookahead) r.push_back("front-lookahead");
-  if (builtin_precedence) r.push_back("fresh-label-precedence");
-  if (gecode_precede) r.push_back("gecode-precede");
+  if (const char* p = precedence_name(precedence)) r.push_back(p);
+  if (gecode_distinct) r.push_back("gecode-distinct");
   if (bipartite) r.push_back("bipartite");
   if (homology) r.push_back("z2-homology");
   if (forbidden_edges) r.push_back("forbidden-edges");
@@ -37,8 +114,8 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.forbidden_edges = !opt.forbidden_edges.empty();
   r.front_bound = opt.front_bound;
   r.front_lookahead = opt.front_lookahead;
-  r.builtin_precedence = opt.builtin_precedence;
-  r.gecode_precede = opt.gecode_precede;
+  r.precedence = opt.precedence;
+  r.gecode_distinct = opt.gecode_distinct;
   const branch::FrontHeuristic* h =
       opt.front.empty() ? branch::front_heuristics().front() : branch::find_front_heuristic(opt.front);
   if (!h) {
@@ -56,51 +133,56 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   return r;
 }
 
-HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink)
-    : pb_(&pb), x_(*this, 8 * pb.slots(), 0, std::max(pb.labels() - 1, 0)) {
+HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink) : pb_(&pb) {
   const RuleSet rules = resolve_rules(pb, opt);
-  if (!pb.obstructions().empty()) {
+  PartialMesh::Parts parts;
+  parts.colours = rules.bipartite;
+  parts.cycles = rules.homology;
+  parts.precedence = rules.precedence != Precedence::None;
+  bool ok = false;
+  auto* state = new (*this) prop::MeshState(*this, pb, parts, &ok);
+  state_ = prop::MeshStateHandle(state);
+  // No mesh: an obstruction on the boundary, no hexahedron allowed, or a
+  // rule that already fails on the boundary (not bipartite, an odd 2-cycle).
+  if (!ok || !pb.obstructions().empty() || pb.slots() == 0 ||
+      (rules.forbidden_edges && prop::forbids_boundary_edge(pb, opt.forbidden_edges))) {
     fail();
     return;
   }
-  IntVarArgs x(x_);
-  if (opt.gecode_distinct)
-    for (int k = 0; k < pb.slots(); ++k) distinct(*this, x.slice(8 * k, 1, 8), IPL_VAL);
-  else
-    prop::distinct_vertices(*this, x, pb);
-  prop::edge_diagonal_disjoint(*this, x, pb);
-  prop::face_match(*this, x, pb);
-  if (rules.bipartite) prop::bipartite(*this, x, pb);
-  if (rules.homology) prop::z2_homology(*this, x, pb);
-  if (rules.gecode_precede) sym::post_interior_precedence(*this, x, pb);
-  prop::forbidden_edges(*this, x, pb, opt.forbidden_edges);
-
+  auto* book = new ModelRules(pb, rules, opt);
+  rules_ = SharedHandle(book);
+  book_ = book;
   branch::FrontBrancherOptions bo;
   bo.heuristic = branch::find_front_heuristic(rules.front);
-  bo.builtin_precedence = rules.builtin_precedence;
-  bo.front_bound = rules.front_bound;
-  bo.front_lookahead = rules.front_lookahead;
+  bo.builtin_precedence = rules.precedence == Precedence::Builtin;
   bo.vertex_order = branch::find_vertex_order(rules.vertex_order);
   bo.value_order = branch::find_value_order(rules.value_order);
   bo.sink = &sink;
-  branch::front_brancher(*this, x, pb, bo);
+  bo.rules = book;
+  bo.slots = pb.slots();
+  branch::front_brancher(*this, state_, bo);
 }
 
-HexSpace::HexSpace(HexSpace& s) : Space(s), pb_(s.pb_) { x_.update(*this, s.x_); }
+HexSpace::HexSpace(HexSpace& s) : Space(s), pb_(s.pb_), rules_(s.rules_), book_(s.book_) {
+  state_.update(*this, s.state_);
+}
 
 Space* HexSpace::copy() { return new HexSpace(*this); }
 
-std::vector<Hex> HexSpace::complete_hexes() const {
-  std::vector<Hex> out;
-  for (int k = 0; k < pb_->slots(); ++k) {
-    Hex h;
-    for (int i = 0; i < 8; ++i) {
-      if (!x_[8 * k + i].assigned()) return out;
-      h[i] = x_[8 * k + i].val();
-    }
-    out.push_back(h);
-  }
-  return out;
+IntVarArgs HexSpace::glue(const prop::Glued& g) {
+  const Front& f = mesh().front();
+  int rot = -1;
+  const int r = f.find(g[0], g[2], &rot);
+  if (r < 0 || f[r].v[(rot + 1) & 3] != g[3] || f[r].v[(rot + 3) & 3] != g[1])
+    throw std::logic_error("glue: (v0, v3, v2, v1) is no open quad's wanted cycle");
+  if (failed() || !book_) return IntVarArgs();
+  return book_->start(*this, state_, mesh().num_hexes(), g);
+}
+
+bool HexSpace::fold(const Hex& h) {
+  if (state_.state().add_hex(*this, h)) return true;
+  fail();
+  return false;
 }
 
 }  // namespace hexcp

@@ -1,12 +1,15 @@
 // hexcp — model: the Gecode space that enumerates the combinatorial
 // hexahedral meshes of a boundary (thesis, Chapter 4.1).
 //
-// Variables: 8 vertex labels per hexahedron slot, in VTK order; labels
-// 0..nb-1 are the boundary's vertices, nb..n-1 interior ones. Slots are
-// filled in order by the front brancher; a solution uses the first k of
-// them. The Problem (boundary, limits, tables) is shared read-only by every
-// space. Which rules are posted is chosen by ModelOptions; the rules' state
-// lives in the propagators and the brancher, not here.
+// The space holds one partial-mesh state (propagators/mesh_state.hpp: the
+// boundary and the hexahedra committed so far, with everything the rules
+// read) and the front brancher (branchers/front_brancher.hpp). Only the
+// hexahedron under construction is variables: 8 vertex labels in VTK order,
+// created when the brancher glues it to the front, with the rules that
+// ModelOptions selects posted on them (ModelRules below). Labels 0..nb-1 are
+// the boundary's vertices, nb.. interior ones, within the label universe of
+// the Problem. The Problem (boundary, limits, tables) is shared read-only by
+// every space.
 #pragma once
 
 #include <string>
@@ -22,23 +25,24 @@ namespace hexcp {
 /// A rule's switch: on, off, or decided from the boundary (see docs/model.md).
 enum class Switch { Auto, On, Off };
 
+/// How interior labels are kept in order (symmetry/interior_precedence.hpp).
+enum class Precedence { Builtin, Propagator, Gecode, None };
+
 struct ModelOptions {
   /// Front heuristic by name (branchers/front_heuristic.hpp); "" = default.
   std::string front;
   /// Vertex and value orders by name (branchers/vertex_order.hpp); "" = default.
   std::string vertex_order;
   std::string value_order;
-  /// Fail when the slots left cannot close the front (6 quads each).
+  /// Fail when the hexahedra left cannot close the front (6 quads each);
+  /// off: only the limit H (propagators/front_bound.hpp).
   bool front_bound = true;
   /// Fail when a front quad has a free vertex without candidates.
   bool front_lookahead = true;
-  /// Symmetry breaking of interior labels: built into the brancher, or
-  /// Gecode's precede() over the slot variables (counts must agree).
-  bool builtin_precedence = true;
-  bool gecode_precede = false;
+  Precedence precedence = Precedence::Builtin;
   /// Vertex distinctness within a hexahedron with Gecode's distinct()
-  /// (IPL_VAL, one per slot) instead of DistinctVertices: the same pruning,
-  /// kept to measure the cost of Gecode's Region lock (--gecode-distinct).
+  /// (IPL_VAL) instead of DistinctVertices: the same pruning, kept to
+  /// measure the cost of Gecode's Region lock (--gecode-distinct).
   bool gecode_distinct = false;
   /// A user constraint (the worked example of docs/extending.md): vertex
   /// pairs (0-based labels) that must not be edges. Read by the propagator
@@ -56,8 +60,8 @@ struct ModelOptions {
 struct RuleSet {
   bool front_bound = true;
   bool front_lookahead = true;
-  bool builtin_precedence = true;
-  bool gecode_precede = false;
+  Precedence precedence = Precedence::Builtin;
+  bool gecode_distinct = false;
   bool bipartite = false;
   bool homology = false;
   bool forbidden_edges = false;
@@ -65,12 +69,15 @@ struct RuleSet {
   std::vector<std::string> names() const;  ///< for reports: every rule on
 };
 
+/// Throws InputError for an unknown heuristic or order.
 RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt);
 
 class HexSpace : public Gecode::Space {
  protected:
   const Problem* pb_;
-  Gecode::IntVarArray x_;
+  prop::MeshStateHandle state_;
+  Gecode::SharedHandle rules_;  ///< keeps the rules posted on each hexahedron alive
+  const branch::HexRules* book_ = nullptr;  ///< those rules
 
  public:
   /// Posts the model. Throws InputError for an unknown front heuristic.
@@ -79,9 +86,19 @@ class HexSpace : public Gecode::Space {
   Gecode::Space* copy() override;
 
   const Problem& problem() const { return *pb_; }
-  const Gecode::IntVarArray& vars() const { return x_; }
-  /// The completely assigned slots, as hexahedra.
-  std::vector<Hex> complete_hexes() const;
+  /// The partial mesh: the hexahedra committed so far, the front, ...
+  const PartialMesh& mesh() const { return state_.mesh(); }
+
+  /// For tests and tools that build a partial mesh by hand, as the front
+  /// brancher would (a space used so is not searched afterwards): glues a
+  /// new hexahedron to the open front quad g (v0..v3 = g, so that face
+  /// (v0, v3, v2, v1) is its wanted cycle) with the model's rules posted on
+  /// it, and returns its 8 variables (the space may be failed). Throws
+  /// std::logic_error if g is no open quad's wanted cycle.
+  Gecode::IntVarArgs glue(const prop::Glued& g);
+  /// Folds the hexahedron glued last, once complete, into the partial mesh;
+  /// false (the space is then failed) if it contradicts it.
+  bool fold(const Hex& h);
 };
 
 }  // namespace hexcp

@@ -5,49 +5,32 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-DistinctVertices::DistinctVertices(Home home, const IntVarArgs& x, const Problem& pb)
-    : SlotPropagator(home, x, pb) {}
+DistinctVertices::DistinctVertices(Space& home, DistinctVertices& p) : HexRule(home, p), done_(p.done_) {}
 
-DistinctVertices::DistinctVertices(Space& home, DistinctVertices& p) : SlotPropagator(home, p) {}
+void DistinctVertices::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
+  for (int j = 0; j < 4; ++j)
+    for (int v : g) bits::set(forb + static_cast<std::size_t>(j) * m.words(), v);
+}
 
-ExecStatus DistinctVertices::post(Home home, const IntVarArgs& x, const Problem& pb) {
-  (void)new (home) DistinctVertices(home, x, pb);
+ExecStatus DistinctVertices::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+  (void)new (home) DistinctVertices(home, x, s, hex);
   return ES_OK;
 }
 
 Propagator* DistinctVertices::copy(Space& home) { return new (home) DistinctVertices(home, *this); }
 
-std::size_t DistinctVertices::dispose(Space& home) {
-  (void)SlotPropagator::dispose(home);
-  return sizeof(*this);
-}
-
-ExecStatus DistinctVertices::filter(Space& home, Int::IntView* v) {
-  // Every fixed label leaves the others; a view fixed by that is handled in
-  // the same pass or the next, so the result is the fixpoint.
-  bool done[8] = {};
-  for (bool again = true; again;) {
-    again = false;
+ExecStatus DistinctVertices::filter(Space& home) {
+  // A view fixed by a removal is handled in the next round.
+  for (unsigned fresh = fixed_mask() & ~done_; fresh; fresh = fixed_mask() & ~done_) {
+    done_ |= fresh;
     for (int i = 0; i < 8; ++i) {
-      if (done[i] || !v[i].assigned()) continue;
-      done[i] = true;
-      const int label = v[i].val();
-      for (int j = 0; j < 8; ++j) {
-        if (j == i) continue;
-        const ModEvent me = v[j].nq(home, label);
-        if (me_failed(me)) return ES_FAILED;
-        if (me == Int::ME_INT_VAL) again = true;
-      }
+      if (!(fresh >> i & 1u)) continue;
+      const int label = x_[i].val();
+      for (int j = 0; j < 8; ++j)
+        if (j != i && me_failed(x_[j].nq(home, label))) return ES_FAILED;
     }
   }
   return ES_FIX;
-}
-
-ExecStatus DistinctVertices::commit_hex(Space&, const Hex&) { return ES_OK; }
-
-void distinct_vertices(Home home, const IntVarArgs& x, const Problem& pb) {
-  if (home.failed()) return;
-  GECODE_ES_FAIL(DistinctVertices::post(home, x, pb));
 }
 
 }  // namespace hexcp::prop

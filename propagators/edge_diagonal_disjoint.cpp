@@ -1,78 +1,65 @@
 // hexcp — propagators: EdgeDiagonalDisjoint.
 #include "propagators/edge_diagonal_disjoint.hpp"
 
-#include "mesh/pair_relations.hpp"
+#include "mesh/glue_candidates.hpp"
 #include "propagators/bit_ranges.hpp"
-
-#include "propagators/space_alloc.hpp"
 
 using namespace Gecode;
 
 namespace hexcp::prop {
 
-EdgeDiagonalDisjoint::EdgeDiagonalDisjoint(Home home, const IntVarArgs& x, const Problem& pb)
-    : SlotPropagator(home, x, pb) {
-  rel_ = raw_alloc<bits::Word>(home, PairRelations::size_words(pb));
-  PairRelations(rel_, pb.labels(), pb.words()).init(pb);
-}
-
 EdgeDiagonalDisjoint::EdgeDiagonalDisjoint(Space& home, EdgeDiagonalDisjoint& p)
-    : SlotPropagator(home, p) {
-  const std::size_t n = PairRelations::size_words(*pb_);
-  rel_ = raw_alloc<bits::Word>(home, n);
-  bits::copy(rel_, p.rel_, static_cast<int>(n));
+    : HexRule(home, p), done_(p.done_) {}
+
+void EdgeDiagonalDisjoint::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
+  for (int j = 4; j < 8; ++j) glued_relation_forbidden(m, g, j, forb + static_cast<std::size_t>(j - 4) * m.words());
 }
 
-ExecStatus EdgeDiagonalDisjoint::post(Home home, const IntVarArgs& x, const Problem& pb) {
-  (void)new (home) EdgeDiagonalDisjoint(home, x, pb);
+ExecStatus EdgeDiagonalDisjoint::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+  (void)new (home) EdgeDiagonalDisjoint(home, x, s, hex);
   return ES_OK;
 }
 
-Propagator* EdgeDiagonalDisjoint::copy(Space& home) {
-  return new (home) EdgeDiagonalDisjoint(home, *this);
-}
+Propagator* EdgeDiagonalDisjoint::copy(Space& home) { return new (home) EdgeDiagonalDisjoint(home, *this); }
 
-std::size_t EdgeDiagonalDisjoint::dispose(Space& home) {
-  (void)SlotPropagator::dispose(home);
-  return sizeof(*this);
-}
-
-ExecStatus EdgeDiagonalDisjoint::filter(Space& home, Int::IntView* v) {
-  const int n = pb_->labels(), w = pb_->words();
-  const PairRelations rel(rel_, n, w);
-  // A stack row, not a Region: a Region takes a lock on Gecode's global
-  // pool, which serialises parallel workers.
-  bits::Word forb[bits::words_for(Problem::max_labels)];
-  bool assigned_one = false;
-  for (int j = 0; j < 8; ++j) {
-    bits::clear(forb, w);
-    bool any = false;
-    for (int i = 0; i < 8; ++i)
-      if (i != j && v[i].assigned()) {
-        rel.forbidden_into(forb, cube::kind[i][j], v[i].val());
-        any = true;
+ExecStatus EdgeDiagonalDisjoint::filter(Space& home) {
+  const PartialMesh& m = mesh();
+  const PairRelations rel = m.relations();
+  const int w = m.words(), n = m.label_limit();
+  // Stack rows, not a Region: a Region takes a lock on Gecode's global
+  // pool, which serialises parallel workers. kinds[k]: the labels that
+  // cannot be at pair kind k + 1 (edge, face diagonal, interior diagonal).
+  bits::Word kinds[3][bits::words_for(Problem::max_labels)];
+  bits::Word forb[8][bits::words_for(Problem::max_labels)];
+  for (unsigned fresh = fixed_mask() & ~done_; fresh; fresh = fixed_mask() & ~done_) {
+    done_ |= fresh;
+    unsigned touched = 0;
+    for (int i = 0; i < 8; ++i) {
+      if (!(fresh >> i & 1u)) continue;
+      const int a = x_[i].val();
+      for (int k = 0; k < 3; ++k) {
+        bits::clear(kinds[k], w);
+        rel.forbidden_into(kinds[k], static_cast<cube::PairKind>(k + 1), a);
       }
-    if (!any) continue;
-    if (v[j].assigned()) {
-      if (bits::test(forb, v[j].val())) return ES_FAILED;
-    } else {
-      BitRanges it(forb, n);
-      ModEvent me = v[j].minus_r(home, it, false);
-      if (me_failed(me)) return ES_FAILED;
-      if (me == Int::ME_INT_VAL) assigned_one = true;
+      for (int j = 0; j < 8; ++j) {
+        if (j == i) continue;
+        const bits::Word* f = kinds[static_cast<int>(cube::kind[i][j]) - 1];
+        if (x_[j].assigned()) {
+          if (bits::test(f, x_[j].val())) return ES_FAILED;
+          continue;
+        }
+        if (!(touched >> j & 1u)) bits::clear(forb[j], w);
+        bits::or_into(forb[j], f, w);
+        touched |= 1u << j;
+      }
+    }
+    for (int j = 0; j < 8; ++j) {
+      if (!(touched >> j & 1u) || x_[j].assigned()) continue;
+      BitRanges it(forb[j], n);
+      if (me_failed(x_[j].minus_r(home, it, false))) return ES_FAILED;
     }
   }
-  return assigned_one ? ES_NOFIX : ES_FIX;
-}
-
-ExecStatus EdgeDiagonalDisjoint::commit_hex(Space&, const Hex& h) {
-  PairRelations(rel_, pb_->labels(), pb_->words()).add_hex(h);
-  return ES_OK;
-}
-
-void edge_diagonal_disjoint(Home home, const IntVarArgs& x, const Problem& pb) {
-  if (home.failed()) return;
-  GECODE_ES_FAIL(EdgeDiagonalDisjoint::post(home, x, pb));
+  return ES_FIX;
 }
 
 }  // namespace hexcp::prop

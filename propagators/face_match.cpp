@@ -1,125 +1,159 @@
 // hexcp — propagators: FaceMatch.
 #include "propagators/face_match.hpp"
 
-#include "mesh/hex_pattern.hpp"
+#include <algorithm>
 
-#include "propagators/space_alloc.hpp"
+#include "mesh/hex_pattern.hpp"
+#include "propagators/bit_ranges.hpp"
 
 using namespace Gecode;
 
 namespace hexcp::prop {
 
-QuadTable boundary_quad_table(Space& home, const Problem& pb, int slots) {
-  const int cap = pb.num_boundary_quads() + 6 * slots;
-  QuadTable t(raw_alloc<QuadTable::Record>(home, cap), raw_alloc<int>(home, pb.labels()), cap, pb.labels());
-  for (const Quad& q : pb.boundary().quads()) t.add(q);
-  return t;
+namespace {
+
+/// Records a modification event: false if it failed.
+inline bool note(ModEvent me, bool* changed) {
+  if (me != ME_GEN_NONE) *changed = true;
+  return !me_failed(me);
 }
 
-QuadTable copy_quad_table(Space& home, const QuadTable& t, int labels, int slots_left) {
-  const int cap = t.size() + 6 * slots_left;
-  QuadTable c;
-  c.copy_from(t, raw_alloc<QuadTable::Record>(home, cap), raw_alloc<int>(home, labels), cap);
-  return c;
+}  // namespace
+
+namespace {
+
+/// The directed diagonals (bit 4 * face + d) from a glued vertex to a free one.
+constexpr unsigned glued_diagonals() {
+  unsigned m = 0;
+  for (int f = 0; f < 6; ++f)
+    for (int d = 0; d < 4; ++d)
+      if (cube::faces[f][d] < 4 && cube::faces[f][(d + 2) & 3] >= 4) m |= 1u << (4 * f + d);
+  return m;
 }
 
-bool add_hex_faces(QuadTable& t, const Hex& h) {
-  for (const auto& f : cube::faces) {
-    int q = t.with_diagonal(h[f[0]], h[f[2]]);
-    if (q >= 0) {
-      if (!t.is_open(q)) return false;
-      t.close(q);
-    } else {
-      t.add({h[f[0]], h[f[3]], h[f[2]], h[f[1]]});
+}  // namespace
+
+FaceMatch::FaceMatch(Home home, const HexVars& x, const MeshStateHandle& s, int hex)
+    : HexRule(home, x, s, hex, Int::PC_INT_DOM), done_(glued_diagonals()) {}
+
+void FaceMatch::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
+  const int w = m.words();
+  for (int f = 0; f < 6; ++f)
+    for (int d = 0; d < 4; ++d) {
+      const int u = cube::faces[f][d], v = cube::faces[f][(d + 2) & 3];
+      if (u >= 4 || v < 4) continue;
+      // Partners of g[u] through closed quads: D_Q minus O.
+      bits::Word* row = forb + static_cast<std::size_t>(v - 4) * w;
+      const bits::Word* dq = m.relations().row(PairRelations::DQ, g[u]);
+      const bits::Word* open = m.front().open_partners(g[u]);
+      for (int k = 0; k < w; ++k) row[k] |= dq[k] & ~open[k];
     }
-  }
-  return true;
 }
-
-FaceMatch::FaceMatch(Home home, const IntVarArgs& x, const Problem& pb)
-    : SlotPropagator(home, x, pb, Int::PC_INT_DOM),
-      quads_(boundary_quad_table(home, pb, x.size() / 8)) {}
 
 FaceMatch::FaceMatch(Space& home, FaceMatch& p)
-    : SlotPropagator(home, p), quads_(copy_quad_table(home, p.quads_, p.pb_->labels(), p.slots_ - p.cur_)) {}
+    : HexRule(home, p), done_(p.done_), resolved_(p.resolved_), new_sides_(p.new_sides_), checked_(p.checked_) {
+  std::copy(p.size_, p.size_ + 8, size_);
+}
 
-ExecStatus FaceMatch::post(Home home, const IntVarArgs& x, const Problem& pb) {
-  (void)new (home) FaceMatch(home, x, pb);
+ExecStatus FaceMatch::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+  (void)new (home) FaceMatch(home, x, s, hex);
   return ES_OK;
 }
 
 Propagator* FaceMatch::copy(Space& home) { return new (home) FaceMatch(home, *this); }
 
-std::size_t FaceMatch::dispose(Space& home) {
-  (void)SlotPropagator::dispose(home);
-  return sizeof(*this);
+PropCost FaceMatch::cost(const Space&, const ModEventDelta&) const {
+  // After the rules that read fixed vertices only: FaceMatch wakes on every
+  // domain change, so it runs once their removals are done.
+  return PropCost::cubic(PropCost::LO, 8);
 }
 
-ExecStatus FaceMatch::filter(Space& home, Int::IntView* v) {
-  // Case B reads domains, so any change may change the result: run again.
+ExecStatus FaceMatch::fixed_diagonal(Space& home, int f, int d, bool* changed) {
+  const auto& fc = cube::faces[f];
+  const int u = fc[d], s1 = fc[d + 1], w = fc[d + 2], s3 = fc[(d + 3) & 3];
+  const PartialMesh& m = mesh();
+  const int a = x_[u].val(), c = x_[w].val();
+  if (bits::test(m.front().open_partners(a), c)) {
+    // The face is open quad q: its sides are q's, in q's wanted order.
+    int rot;
+    const FrontQuad& q = m.front()[m.front().find(a, c, &rot)];
+    if (!note(x_[s1].eq(home, q.v[(rot + 1) & 3]), changed)) return ES_FAILED;
+    if (!note(x_[s3].eq(home, q.v[(rot + 3) & 3]), changed)) return ES_FAILED;
+    resolved_ |= 1u << f;
+    return ES_OK;
+  }
+  const PairRelations rel = m.relations();
+  if (rel.has(PairRelations::DQ, a, c)) return ES_FAILED;  // a closed quad
+  // A new face: its other diagonal is no quad diagonal.
+  for (int side = 0; side < 2; ++side) {
+    const int b = side ? s3 : s1, t = side ? s1 : s3, bit = 1 << (2 * f + side);
+    if (!x_[b].assigned() || (new_sides_ & bit)) continue;
+    const bits::Word* dq = rel.row(PairRelations::DQ, x_[b].val());
+    if (x_[t].assigned()) {
+      if (bits::test(dq, x_[t].val())) return ES_FAILED;
+    } else {
+      BitRanges it(dq, m.label_limit());
+      if (!note(x_[t].minus_r(home, it, false), changed)) return ES_FAILED;
+    }
+    new_sides_ |= bit;
+  }
+  if ((new_sides_ >> (2 * f) & 3u) == 3u) resolved_ |= 1u << f;
+  return ES_OK;
+}
+
+ExecStatus FaceMatch::half_diagonal(Space& home, int bit, int u, int s1, int w, int s3, bool* changed) {
+  const PartialMesh& m = mesh();
+  const int a = x_[u].val(), wd = m.words();
+  if (!(done_ >> bit & 1u)) {
+    // Partners through closed quads: D_Q(a) minus O(a).
+    done_ |= 1u << bit;
+    bits::Word closed[bits::words_for(Problem::max_labels)];
+    bits::copy(closed, m.relations().row(PairRelations::DQ, a), wd);
+    bits::and_not_into(closed, m.front().open_partners(a), wd);
+    BitRanges it(closed, m.label_limit());
+    if (!note(x_[w].minus_r(home, it, false), changed)) return ES_FAILED;
+  }
+  // Partners through open quads, while the sides can still be the quad's.
+  bool ok = true;
+  m.front().for_each_around(a, [&](int r, int i) {
+    const std::int16_t* q = m.front()[r].v;
+    const int c = q[(i + 2) & 3];
+    if (!ok || !x_[w].in(c)) return;
+    if (x_[s1].in(static_cast<int>(q[(i + 1) & 3])) && x_[s3].in(static_cast<int>(q[(i + 3) & 3]))) return;
+    ok = note(x_[w].nq(home, c), changed);
+  });
+  return ok ? ES_OK : ES_FAILED;
+}
+
+ExecStatus FaceMatch::filter(Space& home) {
+  // Views whose domain changed since the last run: only the directed
+  // diagonals that read one of them can remove anything new.
+  unsigned moved = 0;
+  for (int i = 0; i < 8; ++i) {
+    const auto n = static_cast<std::uint16_t>(x_[i].size());
+    if (n != size_[i]) moved |= 1u << i;
+    size_[i] = n;  // what this run starts from: its own removals count as moves next time
+  }
   bool changed = false;
-  auto note = [&](ModEvent me) {
-    if (me != ME_GEN_NONE) changed = true;
-    return !me_failed(me);
-  };
-  for (const auto& f : cube::faces) {
+  for (int f = 0; f < 6; ++f) {
+    if (resolved_ >> f & 1u) continue;
+    const auto& fc = cube::faces[f];
+    // A fixed diagonal decides the face.
+    for (int d = 0; d < 2 && !(resolved_ >> f & 1u); ++d)
+      if (x_[fc[d]].assigned() && x_[fc[d + 2]].assigned() && fixed_diagonal(home, f, d, &changed) == ES_FAILED)
+        return ES_FAILED;
+    if (resolved_ >> f & 1u) continue;
     // The directed diagonal (u, w) of the face cycle (u, s1, w, s3).
+    const unsigned face_moved = (moved >> fc[0] | moved >> fc[1] | moved >> fc[2] | moved >> fc[3]) & 1u;
     for (int d = 0; d < 4; ++d) {
-      const int u = f[d], s1 = f[(d + 1) & 3], w = f[(d + 2) & 3], s3 = f[(d + 3) & 3];
-      if (!v[u].assigned()) continue;
-      const int a = v[u].val();
-      if (v[w].assigned()) {
-        if (d >= 2) continue;  // the same diagonal, seen from w
-        int rot;
-        const int q = quads_.with_diagonal(a, v[w].val(), &rot);
-        if (q >= 0) {
-          // The face is quad q: it must be open, with q's other vertices.
-          if (!quads_.is_open(q)) return ES_FAILED;
-          const int* c = quads_.cycle(q);
-          if (!note(v[s1].eq(home, c[(rot + 1) & 3]))) return ES_FAILED;
-          if (!note(v[s3].eq(home, c[(rot + 3) & 3]))) return ES_FAILED;
-        } else {
-          // A new face: its other diagonal is no quad diagonal.
-          for (int side = 0; side < 2; ++side) {
-            const int b = side ? s3 : s1, t = side ? s1 : s3;
-            if (!v[b].assigned()) continue;
-            if (v[t].assigned()) {
-              if (quads_.with_diagonal(v[b].val(), v[t].val()) >= 0) return ES_FAILED;
-              continue;
-            }
-            bool ok = true;
-            quads_.for_each_around(v[b].val(), [&](int q2, int i) {
-              if (ok) ok = note(v[t].nq(home, quads_.cycle(q2)[(i + 2) & 3]));
-            });
-            if (!ok) return ES_FAILED;
-          }
-        }
-      } else {
-        // w may be a quad diagonal partner c of a only if that quad is open
-        // and the face's other vertices can still be the quad's.
-        bool ok = true;
-        quads_.for_each_around(a, [&](int q, int i) {
-          if (!ok) return;
-          const int* c = quads_.cycle(q);
-          const int partner = c[(i + 2) & 3];
-          if (!v[w].in(partner)) return;
-          if (quads_.is_open(q) && v[s1].in(c[(i + 1) & 3]) && v[s3].in(c[(i + 3) & 3])) return;
-          ok = note(v[w].nq(home, partner));
-        });
-        if (!ok) return ES_FAILED;
-      }
+      const int u = fc[d], s1 = fc[(d + 1) & 3], w = fc[(d + 2) & 3], s3 = fc[(d + 3) & 3];
+      const unsigned bit = 1u << (4 * f + d);
+      if (!x_[u].assigned() || x_[w].assigned() || ((checked_ & bit) && !face_moved)) continue;
+      if (half_diagonal(home, 4 * f + d, u, s1, w, s3, &changed) == ES_FAILED) return ES_FAILED;
+      checked_ |= bit;
     }
   }
   return changed ? ES_NOFIX : ES_FIX;
-}
-
-ExecStatus FaceMatch::commit_hex(Space&, const Hex& h) {
-  return add_hex_faces(quads_, h) ? ES_OK : ES_FAILED;
-}
-
-void face_match(Home home, const IntVarArgs& x, const Problem& pb) {
-  if (home.failed()) return;
-  GECODE_ES_FAIL(FaceMatch::post(home, x, pb));
 }
 
 }  // namespace hexcp::prop

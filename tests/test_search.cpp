@@ -114,12 +114,13 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
     mo = {};
     mo.value_order = "decreasing";
     CHECK(search(pb, mo, 2, false).stats.solutions == ref.stats.solutions);
-    mo = {};
-    mo.builtin_precedence = false;
-    mo.gecode_precede = true;
-    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
-    mo.vertex_order = "in-order";
-    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    for (Precedence p : {Precedence::Propagator, Precedence::Gecode}) {
+      mo = {};
+      mo.precedence = p;
+      CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+      mo.vertex_order = "in-order";
+      CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    }
     mo = {};
     mo.front_lookahead = false;
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
@@ -171,13 +172,14 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
     std::uint64_t expected = 0;
+    REQUIRE(pb.interior_bound() == v);
     for (int k : ref.interior) {
       std::uint64_t l = 1;
       for (int i = 0; i < k; ++i) l *= static_cast<std::uint64_t>(v - i);
       expected += l;
     }
     ModelOptions mo;
-    mo.builtin_precedence = false;
+    mo.precedence = Precedence::None;
     Found all = search(pb, mo, 2);
     CHECK(all.stats.complete);
     CHECK(all.stats.solutions == expected);

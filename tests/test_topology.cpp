@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,36 +22,15 @@
 #include "mesh/problem.hpp"
 #include "mesh/topology.hpp"
 #include "model/hex_space.hpp"
-#include "propagators/bipartite.hpp"
-#include "propagators/z2_homology.hpp"
+#include "model_util.hpp"
 #include "search_util.hpp"
 
 using namespace hexcp;
-using Gecode::IntVarArgs;
-using Gecode::IntVarArray;
-using Gecode::IRT_EQ;
 using Gecode::SS_FAILED;
+using hexcp::test::model_accepts;
+using hexcp::test::NullSink;
 
 namespace {
-
-/// The slot variables alone, with whatever rule the test posts.
-class SlotSpace : public Gecode::Space {
- public:
-  IntVarArray x;
-  explicit SlotSpace(const Problem& pb) : x(*this, 8 * pb.slots(), 0, std::max(pb.labels() - 1, 0)) {}
-  SlotSpace(SlotSpace& s) : Space(s) { x.update(*this, s.x); }
-  Space* copy() override { return new SlotSpace(*this); }
-  /// Fixes vertex i of slot k to label v and propagates; true unless failed.
-  bool fix(int k, int i, int v) {
-    Gecode::rel(*this, x[8 * k + i], IRT_EQ, v);
-    return status() != SS_FAILED;
-  }
-  std::set<int> dom(int k, int i) const {
-    std::set<int> s;
-    for (Gecode::IntVarValues it(x[8 * k + i]); it(); ++it) s.insert(it.val());
-    return s;
-  }
-};
 
 std::vector<Quad> faces_of(const Hex& h) {
   std::vector<Quad> f;
@@ -79,24 +60,6 @@ QuadMesh two_cubes() {
       d.quads.push_back({8 * c + h[f[0]], 8 * c + h[f[1]], 8 * c + h[f[2]], 8 * c + h[f[3]]});
   }
   return QuadMesh::from_data(d);
-}
-
-class NullSink : public branch::SolutionSink {
- public:
-  void found(const std::vector<Hex>&, int) override {}
-};
-
-/// Assigns `hexes` slot by slot in a HexSpace and propagates; true unless
-/// the space fails.
-bool model_accepts(const Problem& pb, const ModelOptions& mo, const std::vector<Hex>& hexes) {
-  NullSink sink;
-  HexSpace s(pb, mo, sink);
-  if (s.status() == SS_FAILED) return false;
-  for (size_t k = 0; k < hexes.size(); ++k) {
-    for (int i = 0; i < 8; ++i) Gecode::rel(s, s.vars()[8 * static_cast<int>(k) + i], IRT_EQ, hexes[k][i]);
-    if (s.status() == SS_FAILED) return false;
-  }
-  return true;
 }
 
 ModelOptions rules(Switch bip, Switch hom) {
@@ -232,52 +195,76 @@ TEST_CASE("topology: odd cycles and odd 2-cycles are found") {
 }
 
 // ---------------------------------------------------------------------------
-// Z2Homology on crafted partial meshes.
+// Z2Homology on crafted partial meshes, built in the model as the search
+// would (tests/model_util.hpp).
 
-// The boundary of the unit cube (examples/data/cube.mesh, vertices by z,
-// then y, then x). Hexahedron (6 2 1 4 0 3 7 5) uses its 8 vertices with
-// none of its faces on a boundary quad; its faces 0, 3 and 4, which need
-// every vertex but v4, close with boundary quads a 2-cycle of odd size.
-// (Found by a brute-force search; it is no geometric hexahedron, and only
-// Z2Homology is posted.)
-TEST_CASE("z2-homology: an odd 2-cycle fails as soon as its faces are fixed") {
-  const QuadMesh b = test::boundary("cube.mesh");
-  const Problem pb(b, Limits{1, 2});
-  const Hex twisted{6, 2, 1, 4, 0, 3, 7, 5};
-  {
-    // The final-mesh checker agrees on the odd cycle.
-    REQUIRE(odd_2cycle(complex_of(b, {twisted})) % 2 == 1);
-    std::vector<Quad> q = b.quads();
-    for (int f : {0, 3, 4}) q.push_back(faces_of(twisted)[f]);
-    CHECK(odd_2cycle(q) % 2 == 1);
-    q.pop_back();
-    CHECK(odd_2cycle(q) == 0);
+namespace {
+
+ModelOptions only_homology() { return rules(Switch::Off, Switch::On); }
+
+/// The quads fixed so far: the boundary's, the faces of the hexahedra
+/// placed, and the faces of the glued one whose 4 vertices are fixed.
+std::vector<Quad> fixed_quads(const QuadMesh& b, const std::vector<Hex>& placed, const test::Builder& m) {
+  std::vector<Quad> q = complex_of(b, placed);
+  const Hex& h = m.glued();
+  for (const auto& f : cube::faces) {
+    bool fixed = true;
+    for (int i : f) fixed = fixed && m.dom(i).size() == 1;
+    if (fixed) q.push_back({h[f[0]], h[f[1]], h[f[2]], h[f[3]]});
   }
-  SUBCASE("early: 7 vertices fixed, faces 0, 3, 4 complete") {
-    SlotSpace s(pb);
-    prop::z2_homology(s, IntVarArgs(s.x), pb);
-    REQUIRE(s.status() != SS_FAILED);
-    for (int i : {0, 1, 2, 3, 5, 6}) REQUIRE(s.fix(0, i, twisted[i]));
-    CHECK_FALSE(s.fix(0, 7, twisted[7]));
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("z2-homology: an odd 2-cycle fails as soon as its quads are fixed") {
+  // block_2x2x1 within 8 hexahedra and 4 interior vertices has one
+  // combinatorial mesh with an odd 2-cycle (docs/benchmarks.md). Built
+  // vertex by vertex with only this rule of the two, it must fail at the
+  // very step where the quads fixed so far first hold an odd 2-cycle (by the
+  // independent checker of mesh/topology.hpp), and not before.
+  const QuadMesh b = test::boundary("block_2x2x1.mesh");
+  const Problem pb(b, Limits{8, 4});
+  const test::Found f = test::search(pb, rules(Switch::Off, Switch::Off));
+  int odd_meshes = 0;
+  for (size_t k = 0; k < f.meshes.size(); ++k) {
+    std::vector<Hex> left = f.meshes[k];
+    if (check_topology(b.quads(), left, pb.nb() + f.interior[k]).even_2cycles) continue;
+    ++odd_meshes;
+    test::Builder m(pb, only_homology());
+    std::vector<Hex> placed;
+    bool odd_seen = false, failed = false;
+    while (!left.empty() && !failed) {
+      auto it = std::find_if(left.begin(), left.end(),
+                             [&](const Hex& h) { return test::on_front(m.space().mesh(), h).has_value(); });
+      REQUIRE(it != left.end());
+      REQUIRE(m.glue(*it));
+      for (int i = 4; i < 8 && !failed; ++i) {
+        // The faces whose vertices are fixed once v_i is.
+        std::vector<Quad> next = complex_of(b, placed);
+        for (const auto& fc : cube::faces) {
+          bool fixed = true;
+          for (int j : fc) fixed = fixed && (j == i || m.dom(j).size() == 1);
+          if (fixed) next.push_back({m.glued()[fc[0]], m.glued()[fc[1]], m.glued()[fc[2]], m.glued()[fc[3]]});
+        }
+        failed = !m.fix(i);
+        if (failed) CHECK(odd_2cycle(next) % 2 == 1);  // it fails for the odd 2-cycle
+        if (!failed) odd_seen = odd_2cycle(fixed_quads(b, placed, m)) % 2 == 1;
+        CHECK_FALSE(odd_seen);  // it would have had to fail already
+      }
+      if (failed) break;
+      placed.push_back(m.glued());
+      REQUIRE(m.space().fold(m.glued()));
+      left.erase(it);
+    }
+    CHECK(failed);
   }
-  SUBCASE("in any order of the same 7 vertices") {
-    SlotSpace s(pb);
-    prop::z2_homology(s, IntVarArgs(s.x), pb);
-    for (int i : {7, 6, 5, 3, 2, 1}) REQUIRE(s.fix(0, i, twisted[i]));
-    CHECK_FALSE(s.fix(0, 0, twisted[0]));
-  }
-  SUBCASE("on completion, when v4 is fixed last after faces 1, 2, 5") {
-    // Faces 1, 2 and 5 (every vertex but v2) also close an odd 2-cycle.
-    SlotSpace s(pb);
-    prop::z2_homology(s, IntVarArgs(s.x), pb);
-    for (int i : {0, 1, 3, 4, 5, 6}) REQUIRE(s.fix(0, i, twisted[i]));
-    CHECK_FALSE(s.fix(0, 7, twisted[7]));
-  }
+  CHECK(odd_meshes == 1);
 }
 
 TEST_CASE("z2-homology: an even 2-cycle closes without failing") {
   const QuadMesh b = test::boundary("cube.mesh");
-  const Problem pb(b, Limits{2, 8});
+  const Problem pb(b, Limits{30, 8});
   // A hexahedron glued below the boundary quad (1 3 4 2) (0-based 0 2 3 1):
   // its face (v0 v3 v2 v1) is that quad, the 5 others are new; together
   // they close the even 2-cycle of its 6 faces. A second one glued on its
@@ -290,108 +277,123 @@ TEST_CASE("z2-homology: an even 2-cycle closes without failing") {
   CHECK(odd_2cycle(complex_of(b, {h1, h2}), nullptr, nullptr, &rank2) == 0);
   CHECK(rank1 == rank0 + 1);
   CHECK(rank2 == rank1 + 1);
-  SlotSpace s(pb);
-  prop::z2_homology(s, IntVarArgs(s.x), pb);
-  REQUIRE(s.status() != SS_FAILED);
-  for (int i = 0; i < 8; ++i) CHECK(s.fix(0, i, h1[i]));
-  for (int i = 7; i >= 0; --i) CHECK(s.fix(1, i, h2[i]));
+  test::Builder m(pb, only_homology());
+  CHECK(m.place(h1));
+  CHECK(m.place(h2));
+  // The basis has one row per quad that closes no 2-cycle.
+  const long quads = 6 + 5 + 5;
+  CHECK(m.space().mesh().cycles().rank() == quads - rank2);
 }
 
-TEST_CASE("z2-homology: a boundary with an odd 2-cycle fails at post") {
+TEST_CASE("z2-homology: a boundary with an odd 2-cycle fails at once") {
   // K_{2,3} on the sphere: poles 0, 1 and equator 2, 3, 4; three quads.
   MeshData d;
   d.source = "k23";
   d.points = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-0.5, 0.8, 0}, {-0.5, -0.8, 0}};
   d.quads = {{0, 2, 1, 3}, {0, 3, 1, 4}, {0, 4, 1, 2}};
-  const QuadMesh b = QuadMesh::from_data(d);
-  const Problem pb(b, Limits{1, 1});
-  SlotSpace s(pb);
-  prop::z2_homology(s, IntVarArgs(s.x), pb);
+  const Problem pb(QuadMesh::from_data(d), Limits{1, 1});
+  NullSink sink;
+  HexSpace s(pb, only_homology(), sink);
   CHECK(s.status() == SS_FAILED);
   // An even sphere is fine.
-  const QuadMesh cube = test::boundary("cube.mesh");
-  const Problem pc(cube, Limits{1, 1});
-  SlotSpace t(pc);
-  prop::z2_homology(t, IntVarArgs(t.x), pc);
+  const Problem pc(test::boundary("cube.mesh"), Limits{1, 1});
+  HexSpace t(pc, only_homology(), sink);
   CHECK(t.status() != SS_FAILED);
 }
 
 // ---------------------------------------------------------------------------
-// Bipartite on crafted partial meshes.
+// Bipartite on crafted partial meshes: what the rule removes is what the
+// model without it keeps and the colours rule out.
 
-TEST_CASE("bipartite: one fixed vertex removes the labels of the wrong colour") {
-  const QuadMesh b = test::boundary("cube.mesh");
-  const Problem pb(b, Limits{2, 2});  // labels 0..7 boundary, 8, 9 interior
-  // The cube's colouring: the parity of x + y + z of vertex v (bits of v).
-  auto colour = [](int v) { return __builtin_popcount(v) & 1; };
-  for (int v = 0; v < 8; ++v) REQUIRE(b.colouring()[v] == colour(v));
-  SlotSpace s(pb);
-  prop::bipartite(s, IntVarArgs(s.x), pb);
-  REQUIRE(s.status() != SS_FAILED);
-  REQUIRE(s.fix(0, 0, 0));  // v0 = vertex 0, colour 0
-  for (int j = 1; j < 8; ++j) {
-    CAPTURE(j);
-    std::set<int> want{8, 9};  // unused interior labels: any colour
-    for (int v = 0; v < 8; ++v)
-      if (colour(v) == cube::colour[j]) want.insert(v);
-    CHECK(s.dom(0, j) == want);
+namespace {
+
+/// The domain of position j once h is glued (and the positions in `fixed`
+/// are set to h's labels).
+std::set<int> dom_after(const Problem& pb, const ModelOptions& mo, const Hex& h, int j,
+                        std::initializer_list<int> fixed = {}) {
+  test::Builder b(pb, mo);
+  REQUIRE(b.glue(h));
+  for (int i : fixed) REQUIRE(b.fix(i));
+  return b.dom(j);
+}
+
+}  // namespace
+
+TEST_CASE("bipartite: a glued hexahedron's free vertices lose the labels of the wrong colour") {
+  // The cube's colouring is the parity of x + y + z of vertex v (bits of v).
+  const QuadMesh c = test::boundary("cube.mesh");
+  for (int v = 0; v < 8; ++v) REQUIRE(c.colouring()[v] == (__builtin_popcount(v) & 1));
+  for (const char* name : {"cube.mesh", "block_3x1x1.mesh", "pyramid.mesh"}) {
+    CAPTURE(name);
+    const QuadMesh b = test::boundary(name);
+    const Problem pb(b, Limits{30, 2});
+    const int nb = b.num_vertices();
+    bool removed = false;
+    for (const Quad& q : b.quads()) {
+      const Hex h{q[0], q[3], q[2], q[1], 0, 0, 0, 0};  // v4..v7 unused: only glued
+      for (int j = 4; j < 8; ++j) {
+        CAPTURE(j);
+        const std::set<int> on = dom_after(pb, rules(Switch::On, Switch::Off), h, j);
+        const std::set<int> off = dom_after(pb, rules(Switch::Off, Switch::Off), h, j);
+        // Position j needs v0's colour iff cube::colour[j] == cube::colour[0].
+        const int want = b.colouring()[h[0]] ^ cube::colour[0] ^ cube::colour[j];
+        std::set<int> expect;
+        for (int v : off)
+          if (v >= nb || b.colouring()[v] == want) expect.insert(v);
+        CHECK(on == expect);
+        removed = removed || on.size() < off.size();
+      }
+    }
+    if (std::string(name) != "cube.mesh") CHECK(removed);  // the rule bites
   }
-  // An interior label takes its colour on first use: v1 = 8 makes 8 the
-  // colour of v1; then 8 cannot appear at the positions of v0's colour.
-  REQUIRE(s.fix(0, 1, 8));
-  for (int j = 2; j < 8; ++j) CHECK(s.dom(0, j).count(8) == (cube::colour[j] == 1 ? 1u : 0u));
-  for (int j = 2; j < 8; ++j) CHECK(s.dom(0, j).count(9) == 1);
-  // A conflict: v2 must have v0's colour; vertex 1 has the other one.
-  SlotSpace t(pb);
-  prop::bipartite(t, IntVarArgs(t.x), pb);
-  REQUIRE(t.fix(0, 0, 0));
-  CHECK_FALSE(t.fix(0, 2, 1));
 }
 
 TEST_CASE("bipartite: colours are folded in on completion and bind the next hexahedron") {
   const QuadMesh b = test::boundary("cube.mesh");
-  const Problem pb(b, Limits{2, 8});
+  const Problem pb(b, Limits{30, 8});
   const Hex h1{0, 1, 3, 2, 8, 9, 11, 10};  // 8, 11 colour 1; 9, 10 colour 0
-  SlotSpace s(pb);
-  prop::bipartite(s, IntVarArgs(s.x), pb);
-  for (int i = 0; i < 8; ++i) REQUIRE(s.fix(0, i, h1[i]));
-  REQUIRE(s.fix(1, 0, 8));
-  // Position 1 of slot 1 needs the colour opposite to 8's: 9, 10 and the
-  // boundary vertices of colour 0 (and unused 12..15).
-  CHECK(s.dom(1, 1) == std::set<int>{0, 3, 5, 6, 9, 10, 12, 13, 14, 15});
+  const Hex h2{8, 9, 11, 10, 12, 13, 15, 14};
+  for (Switch bip : {Switch::On, Switch::Off}) {
+    test::Builder m(pb, rules(bip, Switch::Off));
+    REQUIRE(m.place(h1));
+    REQUIRE(m.glue(h2));
+    if (bip == Switch::Off) continue;
+    // v4 of h2 is joined to v0 = 8 (colour 1): it needs colour 0, so 8's
+    // class-mates of colour 1 (the boundary's, and 11) are gone.
+    const ColourClasses& cc = m.space().mesh().colours();
+    for (int v : m.dom(4))
+      if (cc.class_of(v) >= 0) CHECK(cc.colour_of(v) != cc.colour_of(8));
+    CHECK(cc.colour_of(8) == 1);
+    CHECK(cc.colour_of(11) == 1);
+    CHECK(cc.colour_of(9) == 0);
+  }
 }
 
 TEST_CASE("bipartite: several boundary components are coloured up to a swap each") {
   const QuadMesh b = two_cubes();
   REQUIRE(b.components().size() == 2);
-  const Problem pb(b, Limits{1, 1});  // 0..7 first cube, 8..15 second, 16 interior
-  SlotSpace s(pb);
-  prop::bipartite(s, IntVarArgs(s.x), pb);
-  REQUIRE(s.fix(0, 0, 0));
-  // Position 1 needs the other colour within the first cube, anything in
-  // the second (its colouring may still be swapped).
-  std::set<int> d1 = s.dom(0, 1);
-  for (int v = 0; v < 8; ++v) CHECK(d1.count(v) == (b.colouring()[v] != b.colouring()[0] ? 1u : 0u));
-  for (int v = 8; v < 17; ++v) CHECK(d1.count(v) == 1);
-  // Fixing v1 in the second cube at a vertex of the same colour label as 0
-  // is allowed, and fixes the relative colouring of the two cubes.
-  int same = -1;
-  for (int v = 8; v < 16 && same < 0; ++v)
-    if (b.colouring()[v] == b.colouring()[0]) same = v;
-  REQUIRE(same >= 0);
-  REQUIRE(s.fix(0, 1, same));
-  // Position 2 has v0's colour, the opposite of v1's: in the first cube
-  // the colour of vertex 0, in the second the other one.
-  const std::set<int> d2 = s.dom(0, 2);
-  for (int v = 0; v < 16; ++v) {
-    CAPTURE(v);
-    const bool as_zero = b.colouring()[v] == b.colouring()[0];
-    CHECK(d2.count(v) == (v < 8 ? as_zero : !as_zero));
-  }
-  CHECK(d2.count(16) == 1);
+  const Problem pb(b, Limits{30, 2});  // 0..7 first cube, 8..15 second, 16, 17 interior
+  // A hexahedron glued on a quad of the first cube, reaching the second.
+  NullSink sink;
+  const HexSpace root(pb, rules(Switch::On, Switch::Off), sink);
+  const Quad q = b.quads().front();
+  const auto glued = test::on_front(root.mesh(), Hex{q[0], q[3], q[2], q[1], 8, 9, 10, 11});
+  REQUIRE(glued.has_value());
+  // Before anything of the second cube is used, its labels fit either colour.
+  const std::set<int> off = dom_after(pb, rules(Switch::Off, Switch::Off), *glued, 4);
+  const std::set<int> on = dom_after(pb, rules(Switch::On, Switch::Off), *glued, 4);
+  for (int v = 8; v < 16; ++v) CHECK(on.count(v) == off.count(v));
+  // Once v4 is a vertex of the second cube, its colouring is fixed relative
+  // to the first: v5 (joined to v4) then has only the other colour there.
+  test::Builder m(pb, rules(Switch::On, Switch::Off));
+  REQUIRE(m.glue(*glued));
+  const int c4 = *std::find_if(on.begin(), on.end(), [](int v) { return v >= 8 && v < 16; });
+  REQUIRE(m.fix(4, c4));
+  for (int v : m.dom(5))
+    if (v >= 8 && v < 16) CHECK(b.colouring()[v] != b.colouring()[c4]);
 }
 
-TEST_CASE("bipartite: a boundary that is not bipartite fails at post") {
+TEST_CASE("bipartite: a boundary that is not bipartite fails at once") {
   // A ring of 3 square cross-sections: a quad torus whose rings around the
   // hole are triangles.
   MeshData d;
@@ -410,9 +412,6 @@ TEST_CASE("bipartite: a boundary that is not bipartite fails at post") {
   const QuadMesh b = QuadMesh::from_data(d);
   REQUIRE_FALSE(b.bipartite());
   const Problem pb(b, Limits{3, 0});
-  SlotSpace s(pb);
-  prop::bipartite(s, IntVarArgs(s.x), pb);
-  CHECK(s.status() == SS_FAILED);
   // Off by default there, and the whole model then does not fail at once.
   CHECK_FALSE(resolve_rules(pb, ModelOptions{}).bipartite);
   NullSink sink;
@@ -420,12 +419,9 @@ TEST_CASE("bipartite: a boundary that is not bipartite fails at post") {
   CHECK(m.status() != SS_FAILED);
   HexSpace forced(pb, rules(Switch::On, Switch::Auto), sink);
   CHECK(forced.status() == SS_FAILED);
-  // The spindle is bipartite: the post does not fail.
-  const QuadMesh sp = test::boundary("spindle.mesh");
-  REQUIRE(sp.bipartite());
-  const Problem ps(sp, Limits{1, 1});
-  SlotSpace t(ps);
-  prop::bipartite(t, IntVarArgs(t.x), ps);
+  // The spindle is bipartite: forcing the rule does not fail.
+  const Problem ps(test::boundary("spindle.mesh"), Limits{1, 1});
+  HexSpace t(ps, rules(Switch::On, Switch::Off), sink);
   CHECK(t.status() != SS_FAILED);
 }
 

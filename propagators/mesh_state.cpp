@@ -1,0 +1,65 @@
+// hexcp — propagators: the partial-mesh state of a space.
+#include "propagators/mesh_state.hpp"
+
+#include <algorithm>
+
+#include "mesh/glue_candidates.hpp"
+
+namespace hexcp::prop {
+
+MeshState::MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts parts, bool* ok)
+    : LocalObject(home) {
+  SpaceArena arena(home);
+  *ok = mesh_.init(arena, pb, parts);
+}
+
+MeshState::MeshState(Gecode::Space& home, MeshState& o) : LocalObject(home, o) {
+  SpaceArena arena(home);
+  mesh_.copy_from(arena, o.mesh_);
+  if (!o.scored_) return;
+  // The copy keeps the open records only, in order.
+  scores_.reserve(arena, mesh_.front().records() + 6);
+  for (int r = 0; r < o.mesh_.front().records(); ++r)
+    if (o.mesh_.front().is_open(r)) scores_.push_back(arena, o.scores_[r]);
+  scored_ = true;
+}
+
+Gecode::Actor* MeshState::copy(Gecode::Space& home) { return new (home) MeshState(home, *this); }
+
+std::size_t MeshState::dispose(Gecode::Space&) { return sizeof(*this); }
+
+bool MeshState::add_hex(Gecode::Space& home, const Hex& h) {
+  SpaceArena arena(home);
+  const bool kept = kept_for_ == mesh_.num_hexes() && kept_hex_ == h;
+  kept_for_ = -1;
+  scored_ = false;
+  return mesh_.add_hex(arena, h, kept ? &kept_ : nullptr);
+}
+
+const int* MeshState::front_scores(Gecode::Space& home) {
+  if (scored_) return scores_.data();
+  SpaceArena arena(home);
+  const Front& f = mesh_.front();
+  scores_.resize(arena, f.records());
+  for (int r = 0; r < f.records(); ++r) scores_[r] = f.is_open(r) ? fewest_glue_candidates(mesh_, r) : -1;
+  scored_ = true;
+  return scores_.data();
+}
+
+void MeshState::keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r) {
+  SpaceArena arena(home);
+  kept_ = r;
+  kept_rows_.resize(arena, r.rows * r.words);
+  bits::copy(kept_rows_.data(), r.data, r.rows * r.words);
+  kept_.data = kept_rows_.data();
+  kept_for_ = hex;
+  kept_hex_ = h;
+}
+
+bits::Word* MeshState::scratch(Gecode::Space& home, std::size_t words) {
+  SpaceArena arena(home);
+  if (static_cast<std::size_t>(scratch_.size()) < words) scratch_.resize(arena, static_cast<int>(words));
+  return scratch_.data();
+}
+
+}  // namespace hexcp::prop

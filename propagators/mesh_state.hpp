@@ -1,0 +1,100 @@
+// hexcp — propagators: MeshState, the one partial-mesh state of a space.
+//
+// A Gecode local object (LocalObject) holding the PartialMesh of the space
+// (mesh/partial_mesh.hpp): the boundary and the committed hexahedra, with
+// the relations, the front, the colour classes and the 2-cycle basis. Every
+// rule of the model and the front brancher reach it through a
+// MeshStateHandle; Gecode copies it once per clone, at the first handle that
+// is updated, and every other handle of the new space then points to that
+// copy. Its arrays live in the space's memory (SpaceArena), sized by the
+// partial mesh.
+//
+// Only the front brancher changes the mesh (when a hexahedron is complete,
+// branchers/front_brancher.hpp); the rules read it. Besides the mesh it
+// keeps what can be derived from it and is worth computing once per state:
+// the candidate counts of the front quads (for the look-ahead and the front
+// heuristics), and scratch memory for the rules (not copied).
+#pragma once
+
+#include <array>
+
+#include <gecode/kernel.hh>
+
+#include "mesh/arena.hpp"
+#include "mesh/partial_mesh.hpp"
+#include "mesh/types.hpp"
+
+namespace hexcp::prop {
+
+/// An Arena on a space's memory.
+class SpaceArena : public Arena {
+ public:
+  explicit SpaceArena(Gecode::Space& home) : home_(home) {}
+  void* allocate(std::size_t bytes) override { return home_.ralloc(bytes ? bytes : 1); }
+  void release(void* p, std::size_t bytes) override { home_.rfree(p, bytes ? bytes : 1); }
+
+ private:
+  Gecode::Space& home_;
+};
+
+/// The labels of v0..v3 of a glued hexahedron.
+using Glued = std::array<int, 4>;
+/// Rows of labels that v4..v7 cannot take: 4 rows of mesh.words() words.
+using GluedRows = bits::Word*;
+
+/// What the rules rule out for the free vertices of a hexahedron glued on
+/// g = v0..v3, before it exists: the model's enabled rules' `glued`
+/// functions (model/hex_space.cpp), read when the free vertices are created.
+class GluedRules {
+ public:
+  virtual ~GluedRules() = default;
+  /// ORs the forbidden labels of v4..v7 into `forb` (4 rows of m.words()
+  /// words).
+  virtual void glued(const PartialMesh& m, const Glued& g, GluedRows forb) const = 0;
+};
+
+class MeshState : public Gecode::LocalObject {
+ public:
+  /// The boundary of pb alone; *ok is false if a kept part already fails
+  /// on the boundary (PartialMesh::init).
+  MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts parts, bool* ok);
+  MeshState(Gecode::Space& home, MeshState& o);
+  Gecode::Actor* copy(Gecode::Space& home) override;
+  std::size_t dispose(Gecode::Space& home) override;
+
+  const PartialMesh& mesh() const { return mesh_; }
+  /// Folds a complete hexahedron in (PartialMesh::add_hex).
+  bool add_hex(Gecode::Space& home, const Hex& h);
+
+  /// For each open front record, the fewest candidates among the four free
+  /// vertices of a hexahedron glued to it, by the pair relations
+  /// (mesh/glue_candidates.hpp); computed once per state (copies keep them).
+  const int* front_scores(Gecode::Space& home);
+  /// Scratch words for a rule's computation (valid until the next call).
+  bits::Word* scratch(Gecode::Space& home, std::size_t words);
+  /// Z2Homology's reduction of the new quads of the complete hexahedron
+  /// number `hex` with labels h: add_hex(h) then appends it instead of
+  /// reducing those quads again (not copied with the state).
+  void keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r);
+
+ private:
+  PartialMesh mesh_;
+  Store<int> scores_;  ///< per front record (closed ones: anything)
+  bool scored_ = false;
+  Store<bits::Word> scratch_;
+  Z2Reduction kept_;
+  Store<bits::Word> kept_rows_;
+  int kept_for_ = -1;  ///< the hexahedron kept_ belongs to (-1: none)
+  Hex kept_hex_{};
+};
+
+class MeshStateHandle : public Gecode::LocalHandle {
+ public:
+  MeshStateHandle() = default;
+  explicit MeshStateHandle(MeshState* s) : LocalHandle(s) {}
+  MeshState& state() const { return *static_cast<MeshState*>(object()); }
+  const PartialMesh& mesh() const { return state().mesh(); }
+  void update(Gecode::Space& home, MeshStateHandle& h) { LocalHandle::update(home, h); }
+};
+
+}  // namespace hexcp::prop
