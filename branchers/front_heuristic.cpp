@@ -2,6 +2,7 @@
 #include "branchers/front_heuristic.hpp"
 
 #include <climits>
+#include <cstdint>
 
 namespace hexcp::branch {
 
@@ -42,9 +43,9 @@ class Fewest : public FrontHeuristic {
   int select(const FrontState& s) const override {
     int best = -1, best_score = INT_MAX;
     for (int q = 0; q < s.mesh.front().records(); ++q)
-      if (s.mesh.front().is_open(q) && s.scores[q] < best_score) {
+      if (s.mesh.front().is_open(q) && s.scores[q].fewest < best_score) {
         best = q;
-        best_score = s.scores[q];
+        best_score = s.scores[q].fewest;
         if (best_score == 0) break;
       }
     return best;
@@ -65,9 +66,33 @@ class FewestNewest : public FrontHeuristic {
   int select(const FrontState& s) const override {
     int best = -1, best_score = INT_MAX;
     for (int q = s.mesh.front().records() - 1; q >= 0; --q)
-      if (s.mesh.front().is_open(q) && s.scores[q] < best_score) {
+      if (s.mesh.front().is_open(q) && s.scores[q].fewest < best_score) {
         best = q;
-        best_score = s.scores[q];
+        best_score = s.scores[q].fewest;
+      }
+    return best;
+  }
+};
+
+/// Fail-first by the size of the hexahedron's own subtree: the product of
+/// the four free vertices' candidate counts estimates how many ways there
+/// are to complete a hexahedron glued to the quad.
+class FewestProduct : public FrontHeuristic {
+ public:
+  std::string name() const override { return "product"; }
+  std::string description() const override {
+    return "the open quad whose free vertices' candidate counts have the smallest product "
+           "(ties: the oldest)";
+  }
+  bool needs_scores() const override { return true; }
+  int select(const FrontState& s) const override {
+    int best = -1;
+    std::int64_t best_score = INT64_MAX;
+    for (int q = 0; q < s.mesh.front().records(); ++q)
+      if (s.mesh.front().is_open(q) && s.scores[q].product < best_score) {
+        best = q;
+        best_score = s.scores[q].product;
+        if (best_score == 0) break;
       }
     return best;
   }
@@ -80,7 +105,8 @@ const std::vector<const FrontHeuristic*>& front_heuristics() {
   static const Last last;
   static const Fewest fewest;
   static const FewestNewest fewest_newest;
-  static const std::vector<const FrontHeuristic*> all{&fewest, &first, &last, &fewest_newest};
+  static const FewestProduct product;
+  static const std::vector<const FrontHeuristic*> all{&product, &fewest, &first, &last, &fewest_newest};
   return all;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/glue_candidates.hpp"
 #include "mesh/partial_mesh.hpp"
 
 namespace hexcp::branch {
@@ -18,10 +19,10 @@ namespace hexcp::branch {
 /// What a heuristic may look at.
 struct FrontState {
   const PartialMesh& mesh;  ///< its front() records, oldest first (open or closed)
-  /// If not null (needs_scores()): for each open front record, the fewest
-  /// candidates of the free vertices of a hexahedron glued to it
-  /// (mesh/glue_candidates.hpp).
-  const int* scores = nullptr;
+  /// If not null (needs_scores()): for each open front record, the
+  /// candidate counts of the free vertices of a hexahedron glued to it
+  /// (mesh/glue_candidates.hpp: the fewest, and their product).
+  const GlueScore* scores = nullptr;
 };
 
 class FrontHeuristic {

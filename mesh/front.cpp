@@ -15,9 +15,16 @@ void Front::init(Arena& a, const std::vector<Quad>& boundary_quads, int labels, 
 void Front::copy_from(Arena& a, const Front& o, int room_quads) {
   w_ = o.w_;
   next_id_ = o.next_id_;
-  open_count_ = 0;
   open_.copy_from(a, o.open_, 4 * o.w_);
   head_.copy_from(a, o.head_, 4);
+  // Mostly open records: copied as they are (the lists stay valid);
+  // otherwise only the open ones, threaded again.
+  if (o.quads_.size() <= 2 * o.open_count_ + 8) {
+    quads_.copy_from(a, o.quads_, room_quads);
+    open_count_ = o.open_count_;
+    return;
+  }
+  open_count_ = 0;
   for (int v = 0; v < head_.size(); ++v) head_[v] = -1;
   quads_.reserve(a, o.open_count_ + room_quads);
   for (int r = 0; r < o.quads_.size(); ++r) {

@@ -8,8 +8,9 @@
 // outward cycle, a hexahedron's face that face reversed. Quads are records
 // in creation order (the boundary's in file order, then the new faces of
 // each hexahedron in cube face order, mesh/hex_pattern.hpp), which the front
-// heuristics read; a closed quad stays as a closed record until the front is
-// copied, and a copy keeps only the open ones, in order. Every corner of an
+// heuristics read; a closed quad stays as a closed record, until a copy of a
+// front with as many closed records as open ones keeps only the open ones,
+// in order. Every corner of an
 // open quad is threaded into a list per label (a closed quad leaves the
 // lists), so the open quads around a label are walked without scanning the
 // front.
@@ -43,7 +44,7 @@ class Front {
   /// The boundary's quads (outward cycles), all open; rows and lists for
   /// `labels` labels, rows of w words.
   void init(Arena& a, const std::vector<Quad>& boundary_quads, int labels, int w);
-  /// A copy of o's open quads (in order), with room for `room_quads` more.
+  /// A copy of o (its open quads in order), with room for `room_quads` more.
   void copy_from(Arena& a, const Front& o, int room_quads);
 
   /// Number of open quads.

@@ -19,25 +19,23 @@ void glued_relation_forbidden(const PartialMesh& m, const std::array<int, 4>& g,
 
 namespace {
 
-/// One word per row: the common case, without loops over words.
+/// One word per row: the common case, without loops over words. Free
+/// vertex v(4+k) is joined by an edge to v(k), by face diagonals to v(k+1)
+/// and v(k+3), by an interior diagonal to v(k+2) (indices mod 4).
 std::array<int, 4> one_word(const PartialMesh& m, const std::array<int, 4>& fixed, int limit) {
-  using PR = PairRelations;
   const PairRelations r = m.relations();
-  bits::Word f[4][3], self = 0;
+  bits::Word a[4], b[4], self = 0;
   for (int i = 0; i < 4; ++i) {
-    const bits::Word e = *r.row(PR::E, fixed[i]), dq = *r.row(PR::DQ, fixed[i]),
-                     dh = *r.row(PR::DH, fixed[i]);
-    f[i][0] = dq | dh;      // the pair is an edge
-    f[i][1] = e | dh;       // a face diagonal
-    f[i][2] = e | dq | dh;  // an interior diagonal
+    a[i] = *r.not_edge(fixed[i]);
+    b[i] = *r.not_face_diagonal(fixed[i]);
     self |= bits::Word(1) << fixed[i];
   }
   const bits::Word mask = limit >= 64 ? ~bits::Word(0) : (bits::Word(1) << limit) - 1;
   std::array<int, 4> out{};
-  for (int j = 4; j < 8; ++j) {
-    bits::Word forb = self;
-    for (int i = 0; i < 4; ++i) forb |= f[i][static_cast<int>(cube::kind[i][j]) - 1];
-    out[j - 4] = std::popcount(~forb & mask);
+  for (int k = 0; k < 4; ++k) {
+    const int k1 = (k + 1) & 3, k2 = (k + 2) & 3, k3 = (k + 3) & 3;
+    const bits::Word forb = self | a[k] | b[k1] | b[k3] | a[k2] | b[k2];
+    out[k] = std::popcount(~forb & mask);
   }
   return out;
 }
@@ -66,9 +64,12 @@ std::array<int, 4> glue_candidates(const PartialMesh& m, int i) {
   return out;
 }
 
-int fewest_glue_candidates(const PartialMesh& m, int i) {
+GlueScore glue_score(const PartialMesh& m, int i) {
   const auto c = glue_candidates(m, i);
-  return *std::min_element(c.begin(), c.end());
+  GlueScore s;
+  s.fewest = *std::min_element(c.begin(), c.end());
+  s.product = std::int64_t{c[0]} * c[1] * c[2] * c[3];
+  return s;
 }
 
 }  // namespace hexcp

@@ -34,7 +34,14 @@ void glued_relation_forbidden(const PartialMesh& m, const std::array<int, 4>& g,
 /// Candidates of v4..v7 of a hexahedron glued to front record i.
 std::array<int, 4> glue_candidates(const PartialMesh& m, int i);
 
-/// The fewest of glue_candidates(m, i).
-int fewest_glue_candidates(const PartialMesh& m, int i);
+/// What the front heuristics compare: the fewest candidates of a free
+/// vertex, and the product of the four counts (an estimate of the number
+/// of ways to complete the hexahedron). Both are 0 exactly when one free
+/// vertex has no candidate.
+struct GlueScore {
+  int fewest = 0;
+  std::int64_t product = 0;
+};
+GlueScore glue_score(const PartialMesh& m, int i);
 
 }  // namespace hexcp

@@ -1,14 +1,18 @@
 // hexcp — mesh core: the three pair relations of a partial mesh (thesis,
 // 4.1.2 and 5.1.3): E (edges), D_Q (quad diagonals) and D_H (interior
 // diagonals of hexahedra), as rows of bits over the vertex labels, in
-// memory owned by the caller: for each label its E, D_Q and D_H rows side
-// by side (3 * w words a label), so that a state that gains labels grows by
-// appending rows.
+// memory owned by the caller.
 //
 // In a valid combinatorial mesh the three relations are pairwise disjoint
-// and no two hexahedra share an interior diagonal; forbidden_into() gives,
-// for one vertex of a new hexahedron and a pair kind of the cube, the labels
-// the other vertex of the pair cannot take.
+// and no two hexahedra share an interior diagonal, so what the rules ask is
+// "which labels may not be at this pair kind of a new hexahedron": for an
+// edge, D_Q or D_H; for a face diagonal, E or D_H; for an interior
+// diagonal, any of the three. Since the relations are disjoint, two rows per
+// label hold all three: A(v) = D_Q(v) | D_H(v) (not at edge distance) and
+// B(v) = E(v) | D_H(v) (not at face-diagonal distance); then E = B - A,
+// D_Q = A - B, D_H = A & B, and an interior diagonal may be neither. Each
+// label's two rows lie side by side (2 * w words a label), so that a state
+// that gains labels grows by appending rows.
 #pragma once
 
 #include "mesh/hex_pattern.hpp"
@@ -23,7 +27,7 @@ class PairRelations {
   enum Rel { E = 0, DQ = 1, DH = 2 };
 
   /// Words for labels 0..n-1 of rows of w words.
-  static std::size_t size_words(int n, int w) { return 3u * static_cast<std::size_t>(n) * w; }
+  static std::size_t size_words(int n, int w) { return 2u * static_cast<std::size_t>(n) * w; }
   static std::size_t size_words(const Problem& pb) { return size_words(pb.labels(), pb.words()); }
 
   /// A view on `mem` (size_words(n, w) words): labels 0..n-1.
@@ -33,29 +37,37 @@ class PairRelations {
   /// edges, D_Q = its quad diagonals, D_H empty (w must be pb.words()).
   void init(const Problem& pb) {
     for (int v = 0; v < n_; ++v) {
-      bits::Word* r = mem_ + static_cast<std::size_t>(v) * 3 * w_;
       if (v < pb.labels()) {
-        bits::copy(r + E * w_, pb.boundary_edges() + static_cast<std::size_t>(v) * w_, w_);
-        bits::copy(r + DQ * w_, pb.boundary_diagonals() + static_cast<std::size_t>(v) * w_, w_);
+        bits::copy(a_row(v), pb.boundary_diagonals() + static_cast<std::size_t>(v) * w_, w_);
+        bits::copy(b_row(v), pb.boundary_edges() + static_cast<std::size_t>(v) * w_, w_);
       } else {
-        bits::clear(r, 2 * w_);
+        bits::clear(a_row(v), 2 * w_);
       }
-      bits::clear(r + DH * w_, w_);
     }
   }
 
-  const bits::Word* row(Rel r, int v) const {
-    return mem_ + (static_cast<std::size_t>(v) * 3 + r) * w_;
+  /// D_Q(v) | D_H(v): the labels that may not be at edge distance from v.
+  const bits::Word* not_edge(int v) const { return mem_ + static_cast<std::size_t>(v) * 2 * w_; }
+  /// E(v) | D_H(v): the labels that may not be at face-diagonal distance.
+  const bits::Word* not_face_diagonal(int v) const { return not_edge(v) + w_; }
+
+  bool has(Rel r, int a, int b) const {
+    const bool x = bits::test(not_edge(a), b), y = bits::test(not_face_diagonal(a), b);
+    return r == E ? (y && !x) : r == DQ ? (x && !y) : (x && y);
   }
-  bool has(Rel r, int a, int b) const { return bits::test(row(r, a), b); }
+  /// ORs D_Q(v) into out.
+  void quad_diagonals_into(bits::Word* out, int v) const {
+    const bits::Word *x = not_edge(v), *y = not_face_diagonal(v);
+    for (int i = 0; i < w_; ++i) out[i] |= x[i] & ~y[i];
+  }
 
   /// Adds the 28 pairs of hexahedron h (its labels must be below n).
   void add_hex(const Hex& h) {
     for (int i = 0; i < 8; ++i)
       for (int j = i + 1; j < 8; ++j) {
-        const Rel r = rel_of(cube::kind[i][j]);
-        bits::set(at(r, h[i]), h[j]);
-        bits::set(at(r, h[j]), h[i]);
+        const cube::PairKind k = cube::kind[i][j];
+        if (k != cube::PairKind::Edge) set_pair(kA, h[i], h[j]);
+        if (k != cube::PairKind::FaceDiagonal) set_pair(kB, h[i], h[j]);
       }
   }
 
@@ -64,17 +76,18 @@ class PairRelations {
   /// u in E(a) or D_H(a); for an interior diagonal, u in E(a), D_Q(a) or
   /// D_H(a) (no two hexahedra share an interior diagonal). ORed into out.
   void forbidden_into(bits::Word* out, cube::PairKind k, int a) const {
-    if (k != cube::PairKind::Edge) bits::or_into(out, row(E, a), w_);
-    if (k != cube::PairKind::FaceDiagonal) bits::or_into(out, row(DQ, a), w_);
-    bits::or_into(out, row(DH, a), w_);
-  }
-
-  static Rel rel_of(cube::PairKind k) {
-    return k == cube::PairKind::Edge ? E : k == cube::PairKind::FaceDiagonal ? DQ : DH;
+    if (k != cube::PairKind::FaceDiagonal) bits::or_into(out, not_edge(a), w_);
+    if (k != cube::PairKind::Edge) bits::or_into(out, not_face_diagonal(a), w_);
   }
 
  private:
-  bits::Word* at(Rel r, int v) { return mem_ + (static_cast<std::size_t>(v) * 3 + r) * w_; }
+  static constexpr int kA = 0, kB = 1;  ///< A(v) = D_Q | D_H, B(v) = E | D_H
+  bits::Word* a_row(int v) { return mem_ + static_cast<std::size_t>(v) * 2 * w_; }
+  bits::Word* b_row(int v) { return a_row(v) + w_; }
+  void set_pair(int which, int a, int b) {
+    bits::set(mem_ + (static_cast<std::size_t>(a) * 2 + which) * w_, b);
+    bits::set(mem_ + (static_cast<std::size_t>(b) * 2 + which) * w_, a);
+  }
   bits::Word* mem_;
   int n_, w_;
 };

@@ -29,7 +29,7 @@ void PartialMesh::copy_from(Arena& a, const PartialMesh& o) {
   f_ = o.f_;
   rows_ = o.rows_;
   const int room = parts_.precedence ? 4 : 0;
-  rel_.copy_from(a, o.rel_, room * 3 * words());
+  rel_.copy_from(a, o.rel_, room * 2 * words());
   front_.copy_from(a, o.front_, 6);
   hexes_.copy_from(a, o.hexes_, 8);
   if (parts_.colours) colours_.copy_from(a, o.colours_);

@@ -92,7 +92,7 @@ class PartialMesh {
   Parts parts_;
   int f_ = 0;     ///< labels 0..f_-1 used (or below f_ with gaps, without precedence)
   int rows_ = 0;  ///< rows kept: min(n, f_ + 4), or n without precedence
-  Store<bits::Word> rel_;       ///< rows_ x 3 x words()
+  Store<bits::Word> rel_;       ///< rows_ x 2 x words() (mesh/pair_relations.hpp)
   Front front_;
   Store<std::int16_t> hexes_;   ///< 8 labels per hexahedron
   ColourClasses colours_;

@@ -76,29 +76,26 @@ int Z2Cycles::add_edge(Arena& a, int u, int v) {
 
 int Z2Cycles::reduce(bits::Word* v, int w, int* parity, const bits::Word* extra, const int* extra_piv,
                      const unsigned char* extra_par, int extras, int extra_w) const {
-  for (int k = 0; k < w;) {
+  for (int k = w - 1; k >= 0;) {
     if (!v[k]) {
-      ++k;
+      --k;
       continue;
     }
-    const int e = 64 * k + std::countr_zero(v[k]);
+    const int e = 64 * k + 63 - std::countl_zero(v[k]);
     const bits::Word* row = nullptr;
-    int rw = 0;
     if (e < ne_ && piv_[e] >= 0) {
       row = rows_.data() + static_cast<std::size_t>(piv_[e]) * ew_;
-      rw = ew_;
       *parity ^= par_[piv_[e]];
     } else {
       for (int t = 0; t < extras && !row; ++t)
         if (extra_piv[t] == e) {
           row = extra + static_cast<std::size_t>(t) * extra_w;
-          rw = extra_w;
           *parity ^= extra_par[t];
         }
     }
     if (!row) return e;
-    // The row's bits below its pivot e are zero: start at word k.
-    for (int i = k; i < rw && i < w; ++i) v[i] ^= row[i];
+    // The row's bits above its pivot e are zero: words 0..k.
+    for (int i = 0; i <= k; ++i) v[i] ^= row[i];
   }
   return -1;
 }

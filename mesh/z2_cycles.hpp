@@ -6,8 +6,9 @@
 //
 // Each quad is a row of bits over edge ids (vertex pairs numbered in order
 // of appearance, the boundary's edges first). The reduced rows are kept in
-// echelon form, each with its pivot (its lowest bit) and the parity of the
-// set of quads it is the sum of. A new quad is reduced against them: if it
+// echelon form, each with its pivot (its highest bit: the newest edge, so
+// that a quad with an edge no other quad has is a new pivot at once) and the
+// parity of the set of quads it is the sum of. A new quad is reduced against them: if it
 // becomes zero it closes a 2-cycle (itself plus the quads of the rows used)
 // of parity 1 + the parities carried; otherwise it joins the rows. Every
 // 2-cycle of the complex is a sum of the cycles so closed, so checking each

@@ -31,6 +31,25 @@ constexpr unsigned glued_diagonals() {
   return m;
 }
 
+struct GluedDiagonal {
+  int v;       ///< the free end
+  int s;       ///< the glued side
+  bool after;  ///< s follows u in the face cycle (else it precedes it)
+};
+
+/// The directed diagonals of the side faces from glued vertex u.
+std::array<GluedDiagonal, 2> glued_diagonals_at(int u) {
+  std::array<GluedDiagonal, 2> out{};
+  int n = 0;
+  for (const auto& fc : cube::faces)
+    for (int d = 0; d < 4; ++d) {
+      const int s1 = fc[(d + 1) & 3], v = fc[(d + 2) & 3], s3 = fc[(d + 3) & 3];
+      if (fc[d] != u || v < 4) continue;
+      out[n++] = s1 < 4 ? GluedDiagonal{v, s1, true} : GluedDiagonal{v, s3, false};
+    }
+  return out;
+}
+
 }  // namespace
 
 FaceMatch::FaceMatch(Home home, const HexVars& x, const MeshStateHandle& s, int hex)
@@ -38,16 +57,24 @@ FaceMatch::FaceMatch(Home home, const HexVars& x, const MeshStateHandle& s, int 
 
 void FaceMatch::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
   const int w = m.words();
-  for (int f = 0; f < 6; ++f)
-    for (int d = 0; d < 4; ++d) {
-      const int u = cube::faces[f][d], v = cube::faces[f][(d + 2) & 3];
-      if (u >= 4 || v < 4) continue;
-      // Partners of g[u] through closed quads: D_Q minus O.
+  for (int u = 0; u < 4; ++u) {
+    // Partners of g[u] through closed quads: D_Q minus O.
+    bits::Word closed[bits::words_for(Problem::max_labels)];
+    bits::clear(closed, w);
+    m.relations().quad_diagonals_into(closed, g[u]);
+    bits::and_not_into(closed, m.front().open_partners(g[u]), w);
+    // The two side faces at u: diagonal (u, v) with glued side s and free
+    // side t, so v loses the partners through open quads whose side at s
+    // is not g[s].
+    for (const auto& [v, s, s_next] : glued_diagonals_at(u)) {
       bits::Word* row = forb + static_cast<std::size_t>(v - 4) * w;
-      const bits::Word* dq = m.relations().row(PairRelations::DQ, g[u]);
-      const bits::Word* open = m.front().open_partners(g[u]);
-      for (int k = 0; k < w; ++k) row[k] |= dq[k] & ~open[k];
+      bits::or_into(row, closed, w);
+      m.front().for_each_around(g[u], [&](int r, int i) {
+        const std::int16_t* q = m.front()[r].v;
+        if (q[s_next ? (i + 1) & 3 : (i + 3) & 3] != g[s]) bits::set(row, q[(i + 2) & 3]);
+      });
     }
+  }
 }
 
 FaceMatch::FaceMatch(Space& home, FaceMatch& p)
@@ -88,7 +115,9 @@ ExecStatus FaceMatch::fixed_diagonal(Space& home, int f, int d, bool* changed) {
   for (int side = 0; side < 2; ++side) {
     const int b = side ? s3 : s1, t = side ? s1 : s3, bit = 1 << (2 * f + side);
     if (!x_[b].assigned() || (new_sides_ & bit)) continue;
-    const bits::Word* dq = rel.row(PairRelations::DQ, x_[b].val());
+    bits::Word dq[bits::words_for(Problem::max_labels)];
+    bits::clear(dq, m.words());
+    rel.quad_diagonals_into(dq, x_[b].val());
     if (x_[t].assigned()) {
       if (bits::test(dq, x_[t].val())) return ES_FAILED;
     } else {
@@ -108,7 +137,8 @@ ExecStatus FaceMatch::half_diagonal(Space& home, int bit, int u, int s1, int w, 
     // Partners through closed quads: D_Q(a) minus O(a).
     done_ |= 1u << bit;
     bits::Word closed[bits::words_for(Problem::max_labels)];
-    bits::copy(closed, m.relations().row(PairRelations::DQ, a), wd);
+    bits::clear(closed, wd);
+    m.relations().quad_diagonals_into(closed, a);
     bits::and_not_into(closed, m.front().open_partners(a), wd);
     BitRanges it(closed, m.label_limit());
     if (!note(x_[w].minus_r(home, it, false), changed)) return ES_FAILED;

@@ -50,8 +50,10 @@ class FaceMatch : public HexRule {
   Gecode::ExecStatus half_diagonal(Gecode::Space& home, int bit, int u, int s1, int w, int s3, bool* changed);
 
  public:
-  /// The partners of a glued vertex through closed quads leave the free
-  /// vertex opposite it in a side face: ORed into `forb`.
+  /// The free vertex opposite a glued one in a side face loses the glued
+  /// vertex's partners through closed quads, and those through open quads
+  /// whose side at the face's other glued vertex is another label: ORed
+  /// into `forb`.
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
   static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;

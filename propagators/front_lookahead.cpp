@@ -16,9 +16,9 @@ ExecStatus FrontLookahead::filter(Space& home) {
   const PartialMesh& m = mesh();
   // The glued quad: face (v0, v3, v2, v1) of this hexahedron.
   const int glued = m.front().find(x_[0].val(), x_[2].val());
-  const int* scores = state_.state().front_scores(home);
+  const GlueScore* scores = state_.state().front_scores(home);
   for (int r = 0; r < m.front().records(); ++r)
-    if (r != glued && m.front().is_open(r) && scores[r] == 0) return ES_FAILED;
+    if (r != glued && m.front().is_open(r) && scores[r].fewest == 0) return ES_FAILED;
   return ES_FIX;
 }
 

@@ -17,11 +17,15 @@ MeshState::MeshState(Gecode::Space& home, MeshState& o) : LocalObject(home, o) {
   SpaceArena arena(home);
   mesh_.copy_from(arena, o.mesh_);
   if (!o.scored_) return;
-  // The copy keeps the open records only, in order.
+  scored_ = true;
+  if (mesh_.front().records() == o.mesh_.front().records()) {
+    scores_.copy_from(arena, o.scores_, 6);
+    return;
+  }
+  // The front's copy kept the open records only, in order.
   scores_.reserve(arena, mesh_.front().records() + 6);
   for (int r = 0; r < o.mesh_.front().records(); ++r)
     if (o.mesh_.front().is_open(r)) scores_.push_back(arena, o.scores_[r]);
-  scored_ = true;
 }
 
 Gecode::Actor* MeshState::copy(Gecode::Space& home) { return new (home) MeshState(home, *this); }
@@ -36,12 +40,12 @@ bool MeshState::add_hex(Gecode::Space& home, const Hex& h) {
   return mesh_.add_hex(arena, h, kept ? &kept_ : nullptr);
 }
 
-const int* MeshState::front_scores(Gecode::Space& home) {
+const GlueScore* MeshState::front_scores(Gecode::Space& home) {
   if (scored_) return scores_.data();
   SpaceArena arena(home);
   const Front& f = mesh_.front();
   scores_.resize(arena, f.records());
-  for (int r = 0; r < f.records(); ++r) scores_[r] = f.is_open(r) ? fewest_glue_candidates(mesh_, r) : -1;
+  for (int r = 0; r < f.records(); ++r) scores_[r] = f.is_open(r) ? glue_score(mesh_, r) : GlueScore{};
   scored_ = true;
   return scores_.data();
 }

@@ -21,6 +21,7 @@
 #include <gecode/kernel.hh>
 
 #include "mesh/arena.hpp"
+#include "mesh/glue_candidates.hpp"
 #include "mesh/partial_mesh.hpp"
 #include "mesh/types.hpp"
 
@@ -69,7 +70,7 @@ class MeshState : public Gecode::LocalObject {
   /// For each open front record, the fewest candidates among the four free
   /// vertices of a hexahedron glued to it, by the pair relations
   /// (mesh/glue_candidates.hpp); computed once per state (copies keep them).
-  const int* front_scores(Gecode::Space& home);
+  const GlueScore* front_scores(Gecode::Space& home);
   /// Scratch words for a rule's computation (valid until the next call).
   bits::Word* scratch(Gecode::Space& home, std::size_t words);
   /// Z2Homology's reduction of the new quads of the complete hexahedron
@@ -79,7 +80,7 @@ class MeshState : public Gecode::LocalObject {
 
  private:
   PartialMesh mesh_;
-  Store<int> scores_;  ///< per front record (closed ones: anything)
+  Store<GlueScore> scores_;  ///< per front record (closed ones: anything)
   bool scored_ = false;
   Store<bits::Word> scratch_;
   Z2Reduction kept_;
