@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/geometry.hpp"
 #include "app/json.hpp"
 #include "app/search_options.hpp"
 #include "mesh/error.hpp"
@@ -33,6 +34,7 @@ int cmd_bound(const std::vector<std::string>& args) {
       "quiet,q", "no progress");
   add_engine_options(desc);
   add_rule_options(desc);
+  add_untangle_options(desc);
   po::positional_options_description pos;
   pos.add("boundary", 1);
   po::variables_map vm;
@@ -54,7 +56,9 @@ int cmd_bound(const std::vector<std::string>& args) {
   }
   ModelOptions mo;
   SearchOptions so;
-  if (!read_rule_options(vm, "bound", &mo) || !read_engine_options(vm, "bound", &so))
+  SolutionGeometry geometry;
+  if (!read_rule_options(vm, "bound", &mo) || !read_engine_options(vm, "bound", &so) ||
+      !geometry.read(vm, "bound"))
     return exit_usage;
   // Each mesh found is tested for being a ball (the invariants are
   // necessary, not sufficient: thesis 4.1.4). Shown a ball (by shelling,
@@ -108,7 +112,7 @@ int cmd_bound(const std::vector<std::string>& args) {
                                  std::to_string(non_balls) + ".mesh"))
                                    .string();
       try {
-        write_mesh(path, solution_mesh(pb->boundary().points(), pb->boundary().quads(), h, nv));
+        write_mesh(path, geometry.place(pb->boundary(), h, nv));
       } catch (const std::exception& e) {
         std::cerr << "hexcp bound: " << e.what() << "\n";
       }
@@ -145,12 +149,11 @@ int cmd_bound(const std::vector<std::string>& args) {
         },
         print_progress);
     const bool any = verdict != None;
-    std::string written;
+    std::string written, quality;
     if (any && !out_dir.empty()) {
       written = (std::filesystem::path(out_dir) / ("level-" + std::to_string(level) + ".mesh")).string();
       try {
-        write_mesh(written, solution_mesh(pb->boundary().points(), pb->boundary().quads(), found,
-                                          pb->nb() + found_interior));
+        write_mesh(written, geometry.place(pb->boundary(), found, pb->nb() + found_interior, &quality));
       } catch (const std::exception& e) {
         std::cerr << "hexcp bound: " << e.what() << "\n";
         written.clear();
@@ -162,7 +165,7 @@ int cmd_bound(const std::vector<std::string>& args) {
           << ", failures " << st.failures << ", " << std::fixed << std::setprecision(2)
           << st.time_s << " s"
           << (non_balls ? ", " + plural(non_balls, "non-ball mesh", "non-ball meshes") : "")
-          << (written.empty() ? "" : ", written to " + written) << "\n";
+          << (written.empty() ? "" : ", written to " + written + " (" + quality + ")") << "\n";
     human.unsetf(std::ios::floatfield);
     if (json) {
       Json j;
@@ -217,11 +220,12 @@ int cmd_bound(const std::vector<std::string>& args) {
     else j.null("proven_none_up_to");
     if (undecided >= 0) j.num("undecided_at", undecided);
     else j.null("undecided_at");
-    j.boolean("interrupted", interrupted);
+    j.boolean("interrupted", interrupted).raw("quality", geometry.json());
     std::cout << j.dump() << std::endl;
   }
+  human << geometry.summary();
   if (interrupted) return InterruptGuard::status();
-  return 0;
+  return geometry.failed() ? 1 : 0;
 }
 
 }  // namespace hexcp::app

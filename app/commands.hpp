@@ -13,6 +13,8 @@ int cmd_check(const std::vector<std::string>& args);
 int cmd_convert(const std::vector<std::string>& args);
 int cmd_search(const std::vector<std::string>& args);
 int cmd_bound(const std::vector<std::string>& args);
+int cmd_quality(const std::vector<std::string>& args);
+int cmd_untangle(const std::vector<std::string>& args);
 
 /// Exit status for bad input or usage.
 constexpr int exit_usage = 2;

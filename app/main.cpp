@@ -20,6 +20,9 @@ const char* usage =
     "  search BOUNDARY -H H -V V   list every mesh with at most H hexahedra and V interior vertices\n"
     "  bound BOUNDARY --by interior-vertices|hexes --to B\n"
     "                              exhaust levels A..B: \"no mesh with at most k ...\" (thesis 4.1.4)\n"
+    "  quality MESH...             scaled Jacobian of the hexahedra (as VTK's vtkMeshQuality)\n"
+    "  untangle BOUNDARY MESH -o OUT\n"
+    "                              move the interior vertices until every hexahedron is valid\n"
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
 
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
   if (cmd == "convert") return hexcp::app::cmd_convert(args);
   if (cmd == "search") return hexcp::app::cmd_search(args);
   if (cmd == "bound") return hexcp::app::cmd_bound(args);
+  if (cmd == "quality") return hexcp::app::cmd_quality(args);
+  if (cmd == "untangle") return hexcp::app::cmd_untangle(args);
   std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
   return hexcp::app::exit_usage;
 }

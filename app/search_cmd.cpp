@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/geometry.hpp"
 #include "app/job.hpp"
 #include "app/json.hpp"
 #include "app/search_options.hpp"
@@ -113,6 +114,7 @@ int cmd_search(const std::vector<std::string>& given) {
              "master)");
   add_engine_options(desc);
   add_rule_options(desc);
+  add_untangle_options(desc);
   po::positional_options_description pos;
   pos.add("boundary", 1);
   po::variables_map vm;
@@ -128,7 +130,9 @@ int cmd_search(const std::vector<std::string>& given) {
   const std::string work_dir = vm.count("work-dir") ? vm["work-dir"].as<std::string>() : "";
   ModelOptions mo;
   SearchOptions so;
-  if (!read_rule_options(vm, "search", &mo) || !read_engine_options(vm, "search", &so))
+  SolutionGeometry geometry;
+  if (!read_rule_options(vm, "search", &mo) || !read_engine_options(vm, "search", &so) ||
+      !geometry.read(vm, "search"))
     return exit_usage;
   if (limit < 0) {
     std::cerr << "hexcp search: --limit must not be negative\n";
@@ -194,15 +198,15 @@ int cmd_search(const std::vector<std::string>& given) {
   auto on_solution = [&](std::uint64_t i, const std::vector<Hex>& hexes, int interior) {
     if (out_dir.empty()) return true;
     try {
-      MeshData m = solution_mesh(pb->boundary().points(), pb->boundary().quads(), hexes,
-                                 pb->nb() + interior);
+      std::string quality;
+      MeshData m = geometry.place(pb->boundary(), hexes, pb->nb() + interior, &quality);
       auto path = std::filesystem::path(out_dir) / solution_name(i);
       write_mesh(path.string(), m);
       if (vtk) write_mesh(std::filesystem::path(path).replace_extension(".vtk").string(), m);
       if (!quiet && !json)
         std::cerr << "solution " << i << ": " << plural(hexes.size(), "hexahedron", "hexahedra")
                   << ", " << plural(interior, "interior vertex", "interior vertices") << " -> "
-                  << path.string() << "\n";
+                  << path.string() << " (" << quality << ")\n";
     } catch (const std::exception& e) {
       write_error = e.what();
       return false;
@@ -246,6 +250,7 @@ int cmd_search(const std::vector<std::string>& given) {
     if (!st.complete && !work_dir.empty())
       human << "  hexcp search --resume " << work_dir << " finishes the search\n";
   }
+  human << geometry.summary();
   if (st.min_hexes_found >= 0)
     human << "  smallest found: " << plural(st.min_hexes_found, "hexahedron", "hexahedra") << ", "
           << plural(st.min_interior_vertices_found, "interior vertex", "interior vertices") << "\n";
@@ -275,11 +280,12 @@ int cmd_search(const std::vector<std::string>& given) {
         .num("mpi_ranks", st.ranks)
         .str("work_dir", work_dir)
         .strs("warnings", st.warnings)
+        .raw("quality", geometry.json())
         .boolean("interrupted", st.interrupted);
     std::cout << j.dump() << std::endl;
   }
   if (st.interrupted) return InterruptGuard::status();
-  if (!write_error.empty()) return 1;
+  if (!write_error.empty() || geometry.failed()) return 1;
   return 0;
 }
 
