@@ -110,7 +110,7 @@ std::string SolutionGeometry::summary() const {
   std::ostringstream o;
   o << "  quality: " << placed_ << (placed_ == 1 ? " mesh" : " meshes") << " written, " << valid_
     << " valid" << (untangle_ ? " (untangled, " + fixed3(untangle_s_) + " s)" : " as placed")
-    << "; the lowest minimum scaled Jacobian " << fixed3(lowest_min_) << ", the highest "
+    << "; their minimum scaled Jacobians from " << fixed3(lowest_min_) << " to "
     << fixed3(highest_min_) << "\n";
   return o.str();
 }

@@ -45,8 +45,9 @@ class SolutionGeometry {
   MeshData place(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
                  std::string* line = nullptr);
 
-  /// "  quality: 5 meshes written, 5 valid (untangled); minimum scaled
-  /// Jacobian 0.31 .. 1" (with its newline), or "" if none was placed.
+  /// "  quality: 5 meshes written, 5 valid (untangled, 0.2 s); their
+  /// minimum scaled Jacobians from 0.31 to 1.000" (with its newline), or ""
+  /// if none was placed.
   std::string summary() const;
   /// The tally as a JSON object (null if no mesh was placed).
   std::string json() const;

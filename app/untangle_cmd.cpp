@@ -53,7 +53,8 @@ void report_text(const UntangleResult& r, const std::string& out, bool mirrored)
                  "the boundary's way\n";
   std::cout << "before: " << quality_text(r.before) << "\n"
             << "after:  " << quality_text(r.after) << "\n";
-  if (!r.boundary_bound_at.empty() && r.boundary_bound > quality_tolerance)
+  if (!r.boundary_bound_at.empty() && r.boundary_bound > quality_tolerance &&
+      r.boundary_bound < 1 - 1e-9)
     std::cout << "bound:  no placement has a minimum above " << r.boundary_bound << ", that of "
               << r.boundary_bound_at << "\n";
   std::cout << (r.success ? "untangled" : "FAILED: " + r.reason) << " (" << r.iterations

@@ -26,8 +26,9 @@ try:
     from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
 except ImportError:
     # A Python other than Debian's (e.g. pyenv's) does not see python3-vtk9.
-    if os.path.exists("/usr/bin/python3") and os.path.realpath(sys.executable) != os.path.realpath(
-            "/usr/bin/python3") and not os.environ.get("HEXCP_VTK_REEXEC"):
+    if (os.path.exists("/usr/bin/python3") and sys.argv[0] and os.path.isfile(sys.argv[0])
+            and os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3")
+            and not os.environ.get("HEXCP_VTK_REEXEC")):
         os.environ["HEXCP_VTK_REEXEC"] = "1"
         os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
     sys.exit("vtk_quality.py: needs VTK's Python module (Debian: apt-get install python3-vtk9)")

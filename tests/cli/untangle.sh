@@ -53,14 +53,7 @@ done
 
 # the cube-in-cube mesh with its interior vertices scattered: untangle
 # --start file makes it valid; --time-limit 0 cannot, exits 1, writes nothing
-python3 - "$tmp/cube/solution-000002.mesh" "$tmp/scattered.mesh" <<'EOF'
-import random, sys
-lines = open(sys.argv[1]).read().split("\n")
-i = lines.index("Vertices"); n = int(lines[i + 1]); random.seed(3)
-for k in range(8, n):
-    lines[i + 2 + k] = "%r %r %r 0" % (random.random(), random.random(), random.random())
-open(sys.argv[2], "w").write("\n".join(lines))
-EOF
+python3 "$src/bench/scatter_interior.py" "$tmp/cube/solution-000002.mesh" "$tmp/scattered.mesh" 8
 "$hexcp" untangle "$data/cube.mesh" "$tmp/scattered.mesh" -o "$tmp/fixed.mesh" --start file \
   >"$tmp/out" || fail "untangle of the scattered cube-in-cube exited $?: $(cat "$tmp/out")"
 grep -q "^before: .* [1-9] inverted" "$tmp/out" || fail "the scattered start was not tangled: $(cat "$tmp/out")"
