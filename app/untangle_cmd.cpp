@@ -88,7 +88,7 @@ int cmd_untangle(const std::vector<std::string>& args) {
       "mesh", po::value(&mfile)->required(), "a hexahedral mesh of it (.mesh)")(
       "output,o", po::value(&out)->required(), "the untangled mesh (.mesh or .vtk)")(
       "time-limit", po::value(&opt.time_limit_s)->default_value(10), "stop after S seconds")(
-      "min-quality", po::value(&opt.min_quality)->default_value(1e-6),
+      "min-quality", po::value(&opt.min_quality)->default_value(1e-6, "1e-6"),
       "success: every scaled Jacobian above this")(
       "start", po::value<std::string>()->default_value("laplacian"),
       "laplacian (each interior vertex the mean of its neighbours) or file (the mesh's own)")(

@@ -97,31 +97,21 @@ struct System {
   std::vector<Term> fixed;  ///< frames of boundary vertices only
 };
 
-/// The reference length h: the boundary's volume per hexahedron, to the
-/// power 1/3 (the mean edge length of the hexahedra if that is not positive).
-double reference_length(const std::vector<Vec3>& pts, const std::vector<Hex>& hexes) {
-  double volume = 0;
-  for (const Hex& h : hexes) {
-    const std::array<Vec3, 8> p = hex_points(pts, h);
-    // The centre frame's determinant / 64 is the trilinear volume's main term.
-    Eigen::Matrix3d j;
-    for (int c = 0; c < 3; ++c) {
-      Eigen::Vector3d v = Eigen::Vector3d::Zero();
-      for (int i = 0; i < 8; ++i) v += hex_frames[0][c][i] * Eigen::Vector3d(p[i].x, p[i].y, p[i].z);
-      j.col(c) = v;
-    }
-    volume += std::abs(j.determinant()) / 64;
+/// The reference length h: the boundary's bounding box shared out among
+/// the hexahedra, h^3 = box volume / hexahedra (for a flat box, its
+/// diagonal over the cube root of the count; 1 for a single point).
+double reference_length(const std::vector<Vec3>& boundary, std::size_t hexes) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const Vec3& p : boundary) {
+    lo = lo.cwiseMin(Eigen::Vector3d(p.x, p.y, p.z));
+    hi = hi.cwiseMax(Eigen::Vector3d(p.x, p.y, p.z));
   }
-  double edges = 0;
-  for (const Hex& h : hexes)
-    for (int i = 0; i < 4; ++i) {
-      const Vec3 a = pts[h[i]], b = pts[h[i + 4]];
-      edges += std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                         (a.z - b.z) * (a.z - b.z));
-    }
-  const double mean_edge = edges / (4.0 * static_cast<double>(hexes.size()));
-  const double h = std::cbrt(volume / static_cast<double>(hexes.size()));
-  return h > 1e-12 * mean_edge && h > 0 ? h : std::max(mean_edge, 1e-300);
+  const Eigen::Vector3d size = (hi - lo).cwiseMax(0.0);
+  const double n = static_cast<double>(std::max<std::size_t>(hexes, 1));
+  const double volume = size.prod(), diagonal = size.norm();
+  if (volume > 0) return std::cbrt(volume / n);
+  return diagonal > 0 ? diagonal / std::cbrt(n) : 1.0;
 }
 
 System make_system(const std::vector<Vec3>& pts, const std::vector<Hex>& hexes, int nb,
@@ -131,7 +121,7 @@ System make_system(const std::vector<Vec3>& pts, const std::vector<Hex>& hexes, 
   s.nb = nb;
   s.ni = static_cast<int>(pts.size()) - nb;
   s.theta = theta;
-  const double h = reference_length(pts, hexes);
+  const double h = reference_length({pts.begin(), pts.begin() + nb}, hexes.size());
   for (int k = 0; k < static_cast<int>(hexes.size()); ++k)
     for (int f = 0; f < 9; ++f) {
       bool moves = false;
@@ -409,6 +399,9 @@ UntangleResult untangle(const std::vector<Vec3>& boundary, const std::vector<Hex
   r.iterations = run.iterations;
   r.time_s = run.elapsed();
   r.success = r.after.valid() && r.after.min > options.min_quality;
+  if (!r.success && r.reason.empty() && r.after.valid())
+    r.reason = "the best placement found has a minimum scaled Jacobian of " +
+               std::to_string(r.after.min) + ", not above the minimum asked for";
   if (!r.success && r.reason.empty())
     r.reason = run.iterations >= options.max_iterations ? "no valid placement found within the iteration limit"
                : r.time_s >= options.time_limit_s       ? "no valid placement found within the time limit"

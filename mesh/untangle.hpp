@@ -7,8 +7,8 @@
 // Protais, Ray and Sokolov, "Foldover-free maps in 50 lines of code"
 // (ACM Trans. Graph. 40(4), 2021), applied to the 9 Jacobian frames of
 // every hexahedron. A frame J (its three vectors over a reference length:
-// h for the corners, 4h for the centre, h^3 the mean volume of the
-// hexahedra at the start) costs
+// h for the corners, 4h for the centre, h^3 the boundary's bounding box's
+// volume per hexahedron) costs
 //     f(J) = (1 - theta) tr(J^T J) / (3 chi(det J)^(2/3))
 //          +      theta  (det^2 J + 1) / (2 chi(det J)),
 // chi(D) = (D + sqrt(eps^2 + D^2)) / 2 (Escobar et al. 2003), which is

@@ -97,6 +97,26 @@ rc=0
 [[ $rc -eq 1 ]] || fail "search --untangle with meshes that cannot be placed exited $rc, expected 1"
 grep -qF "quality: 5 meshes written, 1 valid (untangled" "$tmp/out" || fail "search --untangle: $(cat "$tmp/out")"
 
+# a mirrored mesh (every hexahedron listed inside out) is reordered and valid
+awk 'h && NF == 9 { print $5, $6, $7, $8, $1, $2, $3, $4, $9; next } { print } /^Hexahedra/ { h = 1 }' \
+  "$data/grids/block_2x1x1.mesh" >"$tmp/mirrored.mesh"
+"$hexcp" check "$data/block_2x1x1.mesh" "$tmp/mirrored.mesh" | grep -qF "mirrored" ||
+  fail "could not craft a mirrored mesh"
+"$hexcp" untangle "$data/block_2x1x1.mesh" "$tmp/mirrored.mesh" -o "$tmp/m.mesh" >"$tmp/out" ||
+  fail "untangle of a mirrored mesh exited $?: $(cat "$tmp/out")"
+grep -qF "the mesh is mirrored" "$tmp/out" || fail "untangle of a mirrored mesh: $(cat "$tmp/out")"
+"$hexcp" quality "$tmp/m.mesh" >/dev/null || fail "the reordered mirrored mesh is not valid"
+
+# bound --untangle: the level's mesh is written untangled, the summary has its quality
+"$hexcp" bound "$data/block_2x1x1.mesh" --by hexes --to 2 -o "$tmp/bound" --untangle --json \
+  >"$tmp/out" 2>/dev/null || fail "bound --untangle exited $?"
+tail -n 1 "$tmp/out" | python3 -c '
+import json, sys
+d = json.loads(sys.stdin.read())
+assert d["minimum"] == 2 and d["quality"]["meshes"] == 1 and d["quality"]["valid"] == 1, d
+' || fail "bound --untangle: $(tail -n 1 "$tmp/out")"
+"$hexcp" quality "$tmp/bound/level-2.mesh" >/dev/null || fail "bound --untangle wrote an invalid mesh"
+
 # bad input: exit 2
 rc=0
 "$hexcp" untangle "$data/block_2x1x1.mesh" "$tmp/fixed.mesh" -o "$tmp/x.mesh" 2>"$tmp/err" || rc=$?
