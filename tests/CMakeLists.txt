@@ -1,7 +1,7 @@
 find_package(doctest 2.4 REQUIRED)
 include(doctest)
 file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(hexcp_tests main.cpp ${HEXCP_TEST_SOURCES})
+add_executable(hexcp_tests main.cpp oracle.cpp ${HEXCP_TEST_SOURCES})
 target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexcp_tests PRIVATE hexcp_search doctest::doctest)
 target_compile_definitions(hexcp_tests PRIVATE
