@@ -256,7 +256,8 @@ bool Oracle::face_allowed(const State& s, const Quad& q) const {
   if (auto b = boundary_key_.find(k); b != boundary_key_.end())
     return !s.covered[b->second] && same_direction(q, boundary_->quads()[b->second]);
   auto u = s.faces.find(k);
-  return u == s.faces.end() || (u->second.count < 2 && same_direction(q, reversed(u->second.cycle)));
+  return u == s.faces.end() ||
+         (u->second.count < 2 && same_direction(q, reversed(u->second.cycle)));
 }
 
 /// Rule 1 against the hexahedron B_q that boundary quad q will lie in
@@ -471,7 +472,8 @@ bool Oracle::for_each_mesh(const MeshVisitor& visit, Labels labels) const {
   return for_each_completion({}, visit, labels);
 }
 
-bool Oracle::for_each_completion(const Mesh& placed, const MeshVisitor& visit, Labels labels) const {
+bool Oracle::for_each_completion(const Mesh& placed, const MeshVisitor& visit,
+                                 Labels labels) const {
   State s;
   if (!start(placed, s)) return true;
   require_no_detached_room(s);
@@ -490,7 +492,8 @@ bool Oracle::for_each_slot_completion(const Mesh& placed, const PartialHex& slot
       if (!distinct_in_range(t, n_) || !admissible(s, t)) return true;
       place(s, t);
       const Hex chosen = t;
-      const bool go_on = extend(s, [&](const Mesh& m) { return visit(m, chosen); }, Labels::All);
+      const bool go_on = extend(
+          s, [&](const Mesh& m) { return visit(m, chosen); }, Labels::All);
       unplace(s);
       return go_on;
     }
@@ -510,7 +513,8 @@ bool Oracle::for_each_slot_completion(const Mesh& placed, const PartialHex& slot
   return fill(0);
 }
 
-std::array<std::set<int>, 8> Oracle::slot_support(const Mesh& placed, const PartialHex& slot) const {
+std::array<std::set<int>, 8> Oracle::slot_support(const Mesh& placed,
+                                                  const PartialHex& slot) const {
   std::array<std::set<int>, 8> support;
   for_each_slot_completion(placed, slot, [&](const Mesh&, const Hex& t) {
     for (int k = 0; k < 8; ++k) support[k].insert(t[k]);
@@ -757,10 +761,13 @@ PinchReport pinches(const Mesh& m, int nb) {
   std::map<std::array<int, 2>, std::vector<int>> hexes_at_edge;
   for (int h = 0; h < static_cast<int>(m.size()); ++h)
     for (const auto& e : kCube.edges)
-      hexes_at_edge[{std::min(m[h][e[0]], m[h][e[1]]), std::max(m[h][e[0]], m[h][e[1]])}].push_back(h);
+      hexes_at_edge[{std::min(m[h][e[0]], m[h][e[1]]), std::max(m[h][e[0]], m[h][e[1]])}].push_back(
+          h);
   for (const auto& [e, hs] : hexes_at_edge) {
     Groups g(static_cast<int>(hs.size()));
-    auto index = [&](int h) { return static_cast<int>(std::find(hs.begin(), hs.end(), h) - hs.begin()); };
+    auto index = [&](int h) {
+      return static_cast<int>(std::find(hs.begin(), hs.end(), h) - hs.begin());
+    };
     for (const auto& [k, fh] : hexes_at_face) {
       if (fh.size() != 2) continue;
       const int a = index(fh[0]), b = index(fh[1]);

@@ -85,12 +85,12 @@ namespace hexcp::oracle {
 
 /// The unit cube in VTK order, derived from corner coordinates.
 struct Cube {
-  std::array<std::array<int, 3>, 8> corner;       ///< coordinates of corner k
-  std::array<std::array<int, 4>, 6> faces;         ///< outward 4-cycles of corners
-  std::array<std::array<int, 2>, 12> edges;        ///< corner pairs at distance 1
-  std::vector<std::array<int, 8>> rotations;       ///< the 24: tuple' [k] = tuple[r[k]]
-  std::array<std::array<bool, 8>, 8> adjacent;     ///< joined by an edge
-  std::array<unsigned, 6> face_mask;               ///< bit k: corner k is on the face
+  std::array<std::array<int, 3>, 8> corner;     ///< coordinates of corner k
+  std::array<std::array<int, 4>, 6> faces;      ///< outward 4-cycles of corners
+  std::array<std::array<int, 2>, 12> edges;     ///< corner pairs at distance 1
+  std::vector<std::array<int, 8>> rotations;    ///< the 24: tuple' [k] = tuple[r[k]]
+  std::array<std::array<bool, 8>, 8> adjacent;  ///< joined by an edge
+  std::array<unsigned, 6> face_mask;            ///< bit k: corner k is on the face
 };
 const Cube& cube();
 
@@ -176,7 +176,17 @@ class Oracle {
 
   /// The set of labels at each position of the slot over every valid
   /// completion (for_each_slot_completion), e.g. to test that a rule's
-  /// pruning removes no supported value.
+  /// pruning removes no supported value:
+  ///
+  ///   const oracle::Oracle o(boundary, {H, V});    // H counts `placed` too
+  ///   oracle::PartialHex slot = oracle::free_hex;  // the slot's fixed labels
+  ///   slot[0] = ...;                                // e.g. its front quad
+  ///   const auto support = o.slot_support(placed, slot);
+  ///   // sound: every label a rule removed from position j is outside support[j]
+  ///   // (run the rule alone: the model's precedence removes interior labels
+  ///   // by symmetry, not by validity; support lists every labelling)
+  ///
+  /// `placed` are the model's committed slots as they are (VTK tuples).
   std::array<std::set<int>, 8> slot_support(const Mesh& placed, const PartialHex& slot) const;
 
   /// Every valid mesh once, by its canonical form.

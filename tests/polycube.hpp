@@ -80,14 +80,16 @@ inline MeshData polycube_surface(const std::vector<Cell>& cells, const std::stri
     index[p] = static_cast<int>(d.points.size());
     d.points.push_back({1.0 * p[0], 1.0 * p[1], 1.0 * p[2]});
   }
-  for (const auto& q : quads) d.quads.push_back({index[q[0]], index[q[1]], index[q[2]], index[q[3]]});
+  for (const auto& q : quads)
+    d.quads.push_back({index[q[0]], index[q[1]], index[q[2]], index[q[3]]});
   return d;
 }
 
 inline std::string polycube_name(const std::vector<Cell>& cells) {
   std::string s = "polycube";
   for (const Cell& c : cells)
-    s += " (" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + ")";
+    s +=
+        " (" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + ")";
   return s;
 }
 

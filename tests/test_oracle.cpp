@@ -53,9 +53,9 @@ std::string difference(const std::set<MeshKey>& model, const std::set<MeshKey>& 
     if (!oracle.count(m) && extra++ == 0) first_extra = describe(m);
   for (const auto& m : oracle)
     if (!model.count(m) && missed++ == 0) first_missed = describe(m);
-  s << "model " << model.size() << " meshes, oracle " << oracle.size() << "; the model has " << extra
-    << " the oracle does not" << (extra ? " (e.g. " + first_extra + ")" : "") << ", misses "
-    << missed << (missed ? " (e.g. " + first_missed + ")" : "");
+  s << "model " << model.size() << " meshes, oracle " << oracle.size() << "; the model has "
+    << extra << " the oracle does not" << (extra ? " (e.g. " + first_extra + ")" : "")
+    << ", misses " << missed << (missed ? " (e.g. " + first_missed + ")" : "");
   return s.str();
 }
 
@@ -79,6 +79,12 @@ std::set<MeshKey> model_meshes(const Problem& pb, const ModelOptions& mo) {
   return s;
 }
 
+/// A bundled boundary and limits.
+struct Bundled {
+  const char* name;
+  int h, v;
+};
+
 struct Instance {
   std::string name;
   QuadMesh boundary;
@@ -95,7 +101,8 @@ std::string compare_with_model(const Instance& x) {
   const auto t0 = std::chrono::steady_clock::now();
   const oracle::Oracle o(x.boundary, {x.h, x.v});
   const std::set<MeshKey> all = o.meshes();
-  const double oracle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double oracle_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::set<MeshKey> bipartite, even, both;
   size_t pinched = 0, pinched_both = 0;
   for (const MeshKey& m : all) {
@@ -123,17 +130,20 @@ std::string compare_with_model(const Instance& x) {
     if (bound && lookahead) model_count = found.size();
   }
   const auto with_bipartite = model_meshes(pb, rules(Switch::On, Switch::Off));
-  CHECK_MESSAGE(with_bipartite == bipartite, "bipartite on: " << difference(with_bipartite, bipartite));
+  CHECK_MESSAGE(with_bipartite == bipartite,
+                "bipartite on: " << difference(with_bipartite, bipartite));
   const auto with_homology = model_meshes(pb, rules(Switch::Off, Switch::On));
   CHECK_MESSAGE(with_homology == even, "homology on: " << difference(with_homology, even));
   const auto with_both = model_meshes(pb, rules(Switch::On, Switch::On));
   CHECK_MESSAGE(with_both == both, "both on: " << difference(with_both, both));
-  const double model_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const double model_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   std::ostringstream s;
   s << x.name << " H<=" << x.h << " V<=" << x.v << ": " << all.size() << " meshes (model "
-    << model_count << "), bipartite " << bipartite.size()
-    << ", even 2-cycles " << even.size() << ", both " << both.size() << "; pinched " << pinched
-    << " (of those with both invariants: " << pinched_both << "); oracle " << oracle_s << " s, 7 searches " << model_s << " s";
+    << model_count << "), bipartite " << bipartite.size() << ", even 2-cycles " << even.size()
+    << ", both " << both.size() << "; pinched " << pinched
+    << " (of those with both invariants: " << pinched_both << "); oracle " << oracle_s
+    << " s, 7 searches " << model_s << " s";
   return s.str();
 }
 
@@ -173,13 +183,15 @@ TEST_CASE("oracle: its cube, derived from coordinates, is the model's cube patte
   CHECK(distinct.size() == 24);
   for (const auto& r : c.rotations) {
     std::set<std::vector<int>> image;
-    for (const auto& f : c.faces) image.insert(smallest_start({r[f[0]], r[f[1]], r[f[2]], r[f[3]]}));
+    for (const auto& f : c.faces)
+      image.insert(smallest_start({r[f[0]], r[f[1]], r[f[2]], r[f[3]]}));
     CHECK(image == ours);
   }
 }
 
 TEST_CASE("oracle: the validity check accepts the bundled grids and rejects each broken rule") {
-  for (const char* name : {"cube.mesh", "block_2x1x1.mesh", "block_2x2x1.mesh", "block_3x1x1.mesh"}) {
+  for (const char* name :
+       {"cube.mesh", "block_2x1x1.mesh", "block_2x2x1.mesh", "block_3x1x1.mesh"}) {
     CAPTURE(name);
     const QuadMesh b = test::boundary(name);
     const std::vector<Hex> g = grid(name);
@@ -217,23 +229,27 @@ TEST_CASE("oracle: the validity check accepts the bundled grids and rejects each
 }
 
 TEST_CASE("oracle: the pruned search finds what the plain one does, with any labelling") {
-  struct Case {
-    const char* name;
-    int h, v;
-  };
-  for (Case c : {Case{"cube.mesh", 7, 2}, Case{"block_2x1x1.mesh", 3, 1}, Case{"block_2x1x1.mesh", 4, 0}}) {
+  for (Bundled c : {Bundled{"cube.mesh", 7, 2}, Bundled{"block_2x1x1.mesh", 3, 1},
+                    Bundled{"block_2x1x1.mesh", 4, 0}}) {
     CAPTURE(c.name);
     const QuadMesh b = test::boundary(c.name);
     const oracle::Oracle pruned(b, {c.h, c.v}), plain(b, {c.h, c.v}, oracle::Options{false});
     std::set<MeshKey> fresh, every, slow;
     long labelled = 0;
-    pruned.for_each_mesh([&](const oracle::Mesh& m) { return fresh.insert(oracle::canonical(m, b.num_vertices())), true; });
     pruned.for_each_mesh([&](const oracle::Mesh& m) {
-      ++labelled;
-      return every.insert(oracle::canonical(m, b.num_vertices())), true;
-    }, oracle::Labels::All);
-    plain.for_each_mesh([&](const oracle::Mesh& m) { return slow.insert(oracle::canonical(m, b.num_vertices())), true; },
-                        oracle::Labels::All);
+      return fresh.insert(oracle::canonical(m, b.num_vertices())), true;
+    });
+    pruned.for_each_mesh(
+        [&](const oracle::Mesh& m) {
+          ++labelled;
+          return every.insert(oracle::canonical(m, b.num_vertices())), true;
+        },
+        oracle::Labels::All);
+    plain.for_each_mesh(
+        [&](const oracle::Mesh& m) {
+          return slow.insert(oracle::canonical(m, b.num_vertices())), true;
+        },
+        oracle::Labels::All);
     CHECK(fresh.size() == 1);
     CHECK(fresh == every);
     CHECK(fresh == slow);
@@ -268,11 +284,8 @@ TEST_CASE("oracle: the pruned search finds what the plain one does, near complet
   // slot's first four positions fixed as in a removed one: the labels
   // each position of the slot takes are the same in both searches, and
   // include the removed hexahedron's.
-  struct Case {
-    const char* name;
-    int h, v;
-  };
-  for (Case c : {Case{"cube.mesh", 7, 8}, Case{"block_2x2x1.mesh", 8, 0}, Case{"block_2x1x1.mesh", 6, 4}}) {
+  for (Bundled c : {Bundled{"cube.mesh", 7, 8}, Bundled{"block_2x2x1.mesh", 8, 0},
+                    Bundled{"block_2x1x1.mesh", 6, 4}}) {
     CAPTURE(c.name);
     const QuadMesh b = test::boundary(c.name);
     const std::set<MeshKey> meshes = oracle::Oracle(b, {c.h, c.v}).meshes();
@@ -315,7 +328,8 @@ TEST_CASE("oracle: completions of a partial mesh") {
     return tuples.insert(t), true;
   });
   CHECK(tuples.size() == 3);  // the rotations fixing one corner
-  for (const Hex& t : tuples) CHECK(oracle::canonical({t}, o.nb()) == oracle::canonical({g[0]}, o.nb()));
+  for (const Hex& t : tuples)
+    CHECK(oracle::canonical({t}, o.nb()) == oracle::canonical({g[0]}, o.nb()));
   // A position no completion uses: the label of g[1] that g[0] lacks.
   for (int v : g[1])
     if (std::find(g[0].begin(), g[0].end(), v) == g[0].end()) slot[6] = v;
@@ -325,14 +339,16 @@ TEST_CASE("oracle: completions of a partial mesh") {
   Hex mirrored = {g[0][4], g[0][5], g[0][6], g[0][7], g[0][0], g[0][1], g[0][2], g[0][3]};
   Hex out_of_range = g[0];
   out_of_range[0] = o.labels();
-  for (const oracle::Mesh& bad : {oracle::Mesh{g[0], g[0]}, oracle::Mesh{mirrored}, oracle::Mesh{out_of_range}}) {
+  for (const oracle::Mesh& bad :
+       {oracle::Mesh{g[0], g[0]}, oracle::Mesh{mirrored}, oracle::Mesh{out_of_range}}) {
     bool any = false;
     o.for_each_completion(bad, [&](const oracle::Mesh&) { return any = true, true; });
     CHECK_FALSE(any);
   }
   // A visitor that returns false stops the enumeration.
   int visits = 0;
-  CHECK_FALSE(oracle::Oracle(b, {6, 4}).for_each_mesh([&](const oracle::Mesh&) { return ++visits, false; }));
+  CHECK_FALSE(oracle::Oracle(b, {6, 4}).for_each_mesh(
+      [&](const oracle::Mesh&) { return ++visits, false; }));
   CHECK(visits == 1);
   // Limits with room for a detached closed component are refused.
   CHECK_THROWS_AS(oracle::Oracle(test::boundary("cube.mesh"), {8, 4}).meshes(), std::domain_error);
@@ -368,7 +384,8 @@ TEST_CASE("oracle: polycube surfaces read like the bundled blocks") {
   CHECK(same_surface(test::polycube_surface(test::random_polycube(4, 23), "square"),
                      read_mesh(test::data("block_2x2x1.mesh"))));
   // A seed is the same polycube everywhere (std::mt19937 is specified).
-  CHECK(test::polycube_name(test::random_polycube(4, 19)) == "polycube (0,0,0) (0,0,1) (0,0,2) (1,0,2)");
+  CHECK(test::polycube_name(test::random_polycube(4, 19)) ==
+        "polycube (0,0,0) (0,0,1) (0,0,2) (1,0,2)");
   for (unsigned seed = 1; seed <= 30; ++seed) {
     const QuadMesh b = polycube_boundary(test::random_polycube(4, seed));
     CHECK(b.bounds_balls());
@@ -392,10 +409,10 @@ TEST_CASE("oracle: its invariant checks find an odd 2-cycle, and pinched meshes"
   // the third grid cube (alone: both boundary quads at the edge are its
   // faces) and in a separate ring of three hexahedra.
   const QuadMesh line = test::boundary("block_3x1x1.mesh");
-  const std::vector<Hex> ring = {{0, 1, 5, 4, 3, 7, 16, 17},       {0, 1, 7, 3, 8, 9, 18, 19},
-                                 {0, 3, 17, 4, 8, 19, 20, 12},     {1, 2, 6, 5, 9, 10, 14, 13},
-                                 {1, 5, 16, 7, 9, 13, 21, 18},     {2, 3, 7, 6, 10, 11, 15, 14},
-                                 {3, 7, 16, 17, 19, 18, 21, 20},   {4, 5, 13, 12, 17, 16, 21, 20},
+  const std::vector<Hex> ring = {{0, 1, 5, 4, 3, 7, 16, 17},     {0, 1, 7, 3, 8, 9, 18, 19},
+                                 {0, 3, 17, 4, 8, 19, 20, 12},   {1, 2, 6, 5, 9, 10, 14, 13},
+                                 {1, 5, 16, 7, 9, 13, 21, 18},   {2, 3, 7, 6, 10, 11, 15, 14},
+                                 {3, 7, 16, 17, 19, 18, 21, 20}, {4, 5, 13, 12, 17, 16, 21, 20},
                                  {8, 9, 18, 19, 12, 13, 21, 20}};
   CHECK(oracle::Oracle(line, {9, 6}).is_valid_mesh(ring));
   // Its canonical form does not depend on the interior labels.
@@ -418,7 +435,8 @@ TEST_CASE("oracle: its invariant checks find an odd 2-cycle, and pinched meshes"
   CHECK(r.edges == std::vector<std::array<int, 2>>{{2, 6}});
   CHECK(r.vertices == std::vector<int>{2, 6});
   // A vertex-only contact: the vertex alone.
-  const oracle::PinchReport s = oracle::pinches({{0, 1, 2, 3, 4, 5, 6, 7}, {6, 8, 9, 10, 11, 12, 13, 14}}, 15);
+  const oracle::PinchReport s =
+      oracle::pinches({{0, 1, 2, 3, 4, 5, 6, 7}, {6, 8, 9, 10, 11, 12, 13, 14}}, 15);
   CHECK(s.edges.empty());
   CHECK(s.vertices == std::vector<int>{6});
 }
@@ -428,19 +446,27 @@ TEST_CASE("oracle: its invariant checks find an odd 2-cycle, and pinched meshes"
 
 TEST_CASE("oracle: the cube, the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("cube.mesh");
-  compare_all({{"cube", b, 1, 0}, {"cube", b, 2, 1}, {"cube", b, 6, 3},
-               {"cube", b, 7, 3}, {"cube", b, 7, 8}});
+  compare_all({{"cube", b, 1, 0},
+               {"cube", b, 2, 1},
+               {"cube", b, 6, 3},
+               {"cube", b, 7, 3},
+               {"cube", b, 7, 8}});
 }
 
 TEST_CASE("oracle: the 2x1x1 block, the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("block_2x1x1.mesh");
-  compare_all({{"block_2x1x1", b, 1, 2}, {"block_2x1x1", b, 2, 0}, {"block_2x1x1", b, 5, 3},
-               {"block_2x1x1", b, 6, 4}, {"block_2x1x1", b, 8, 8, true}});
+  compare_all({{"block_2x1x1", b, 1, 2},
+               {"block_2x1x1", b, 2, 0},
+               {"block_2x1x1", b, 5, 3},
+               {"block_2x1x1", b, 6, 4},
+               {"block_2x1x1", b, 8, 8, true}});
 }
 
 TEST_CASE("oracle: the 2x2x1 block, the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("block_2x2x1.mesh");
-  compare_all({{"block_2x2x1", b, 3, 1}, {"block_2x2x1", b, 4, 0}, {"block_2x2x1", b, 8, 0},
+  compare_all({{"block_2x2x1", b, 3, 1},
+               {"block_2x2x1", b, 4, 0},
+               {"block_2x2x1", b, 8, 0},
                {"block_2x2x1", b, 8, 4, true}});
 }
 
@@ -449,8 +475,12 @@ TEST_CASE("oracle: polycubes of 3 cubes, the search finds exactly the oracle's m
   CHECK(test::polycube_name(bent) == "polycube (0,0,0) (0,1,0) (0,1,1)");
   CHECK(test::polycube_name(line) == "polycube (0,0,0) (0,0,1) (0,0,2)");
   const QuadMesh l = polycube_boundary(bent), i = polycube_boundary(line);
-  compare_all({{"L of 3", l, 2, 2}, {"L of 3", l, 3, 0}, {"L of 3", l, 7, 4},
-               {"line of 3", i, 5, 0}, {"line of 3", i, 7, 4}, {"line of 3", i, 9, 6, true}});
+  compare_all({{"L of 3", l, 2, 2},
+               {"L of 3", l, 3, 0},
+               {"L of 3", l, 7, 4},
+               {"line of 3", i, 5, 0},
+               {"line of 3", i, 7, 4},
+               {"line of 3", i, 9, 6, true}});
 }
 
 TEST_CASE("oracle: polycubes of 4 cubes, the search finds exactly the oracle's meshes") {
