@@ -159,7 +159,7 @@ void compare_all(const std::vector<Instance>& instances) {
 // ---------------------------------------------------------------------------
 // The oracle itself.
 
-TEST_CASE("oracle: its cube, derived from coordinates, is the model's cube pattern") {
+TEST_CASE("oracle: its cube (derived from coordinates) is the model's cube pattern") {
   const auto& c = oracle::cube();
   // The same outward 4-cycles (up to the start), the same edges.
   std::set<std::vector<int>> ours, model;
@@ -228,7 +228,7 @@ TEST_CASE("oracle: the validity check accepts the bundled grids and rejects each
   CHECK_FALSE(o.is_valid_mesh(crossed));
 }
 
-TEST_CASE("oracle: the pruned search finds what the plain one does, with any labelling") {
+TEST_CASE("oracle: the pruned search finds what the plain one does (any labelling)") {
   for (Bundled c : {Bundled{"cube.mesh", 7, 2}, Bundled{"block_2x1x1.mesh", 3, 1},
                     Bundled{"block_2x1x1.mesh", 4, 0}}) {
     CAPTURE(c.name);
@@ -272,6 +272,7 @@ TEST_CASE("oracle: the pruned search finds what the plain one does, with any lab
     for (int k = 4; k < 8; ++k) CHECK(support[k].size() == 1);  // the grid only, at these limits
   }
   // Three positions fixed, five free: every tuple is tried.
+  if (test::sanitized) return;  // 3 s of the sanitizer build's CPU
   oracle::PartialHex three = oracle::free_hex;
   three[0] = q[0], three[3] = q[1], three[2] = q[2];
   const auto wide = pruned.slot_support({}, three);
@@ -279,7 +280,7 @@ TEST_CASE("oracle: the pruned search finds what the plain one does, with any lab
   CHECK(wide[1] == std::set<int>{q[3]});
 }
 
-TEST_CASE("oracle: the pruned search finds what the plain one does, near complete meshes") {
+TEST_CASE("oracle: the pruned search finds what the plain one does (near complete meshes)") {
   // Each mesh of three instances with one or two hexahedra removed, the
   // slot's first four positions fixed as in a removed one: the labels
   // each position of the slot takes are the same in both searches, and
@@ -393,7 +394,7 @@ TEST_CASE("oracle: polycube surfaces read like the bundled blocks") {
   }
 }
 
-TEST_CASE("oracle: its invariant checks find an odd 2-cycle, and pinched meshes") {
+TEST_CASE("oracle: its invariant checks find an odd 2-cycle and pinched meshes") {
   // The 2x2x1 block's one mesh with an odd 2-cycle (13 quads).
   const QuadMesh b = test::boundary("block_2x2x1.mesh");
   const oracle::Oracle o(b, {8, 0});
@@ -444,7 +445,7 @@ TEST_CASE("oracle: its invariant checks find an odd 2-cycle, and pinched meshes"
 // ---------------------------------------------------------------------------
 // The model against the oracle.
 
-TEST_CASE("oracle: the cube, the search finds exactly the oracle's meshes") {
+TEST_CASE("oracle: the cube: the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("cube.mesh");
   compare_all({{"cube", b, 1, 0},
                {"cube", b, 2, 1},
@@ -453,7 +454,7 @@ TEST_CASE("oracle: the cube, the search finds exactly the oracle's meshes") {
                {"cube", b, 7, 8}});
 }
 
-TEST_CASE("oracle: the 2x1x1 block, the search finds exactly the oracle's meshes") {
+TEST_CASE("oracle: the 2x1x1 block: the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("block_2x1x1.mesh");
   compare_all({{"block_2x1x1", b, 1, 2},
                {"block_2x1x1", b, 2, 0},
@@ -462,7 +463,7 @@ TEST_CASE("oracle: the 2x1x1 block, the search finds exactly the oracle's meshes
                {"block_2x1x1", b, 8, 8, true}});
 }
 
-TEST_CASE("oracle: the 2x2x1 block, the search finds exactly the oracle's meshes") {
+TEST_CASE("oracle: the 2x2x1 block: the search finds exactly the oracle's meshes") {
   const QuadMesh b = test::boundary("block_2x2x1.mesh");
   compare_all({{"block_2x2x1", b, 3, 1},
                {"block_2x2x1", b, 4, 0},
@@ -470,7 +471,7 @@ TEST_CASE("oracle: the 2x2x1 block, the search finds exactly the oracle's meshes
                {"block_2x2x1", b, 8, 4, true}});
 }
 
-TEST_CASE("oracle: polycubes of 3 cubes, the search finds exactly the oracle's meshes") {
+TEST_CASE("oracle: polycubes of 3 cubes: the search finds exactly the oracle's meshes") {
   const auto bent = test::random_polycube(3, 1), line = test::random_polycube(3, 9);
   CHECK(test::polycube_name(bent) == "polycube (0,0,0) (0,1,0) (0,1,1)");
   CHECK(test::polycube_name(line) == "polycube (0,0,0) (0,0,1) (0,0,2)");
@@ -483,7 +484,7 @@ TEST_CASE("oracle: polycubes of 3 cubes, the search finds exactly the oracle's m
                {"line of 3", i, 9, 6, true}});
 }
 
-TEST_CASE("oracle: polycubes of 4 cubes, the search finds exactly the oracle's meshes") {
+TEST_CASE("oracle: polycubes of 4 cubes: the search finds exactly the oracle's meshes") {
   struct Shape {
     const char* name;
     unsigned seed;
