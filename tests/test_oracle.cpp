@@ -154,6 +154,19 @@ void compare_all(const std::vector<Instance>& instances) {
   }
 }
 
+struct Level {
+  int h, v;
+  bool heavy = false;
+};
+
+/// A bundled boundary (examples/data/NAME.mesh) at several limits.
+void compare_bundled(const std::string& name, const std::vector<Level>& levels) {
+  const QuadMesh b = test::boundary(name + ".mesh");
+  std::vector<Instance> instances;
+  for (const Level& l : levels) instances.push_back({name, b, l.h, l.v, l.heavy});
+  compare_all(instances);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -446,29 +459,15 @@ TEST_CASE("oracle: its invariant checks find an odd 2-cycle and pinched meshes")
 // The model against the oracle.
 
 TEST_CASE("oracle: the cube: the search finds exactly the oracle's meshes") {
-  const QuadMesh b = test::boundary("cube.mesh");
-  compare_all({{"cube", b, 1, 0},
-               {"cube", b, 2, 1},
-               {"cube", b, 6, 3},
-               {"cube", b, 7, 3},
-               {"cube", b, 7, 8}});
+  compare_bundled("cube", {{1, 0}, {2, 1}, {6, 3}, {7, 3}, {7, 8}});
 }
 
 TEST_CASE("oracle: the 2x1x1 block: the search finds exactly the oracle's meshes") {
-  const QuadMesh b = test::boundary("block_2x1x1.mesh");
-  compare_all({{"block_2x1x1", b, 1, 2},
-               {"block_2x1x1", b, 2, 0},
-               {"block_2x1x1", b, 5, 3},
-               {"block_2x1x1", b, 6, 4},
-               {"block_2x1x1", b, 8, 8, true}});
+  compare_bundled("block_2x1x1", {{1, 2}, {2, 0}, {5, 3}, {6, 4}, {8, 8, true}});
 }
 
 TEST_CASE("oracle: the 2x2x1 block: the search finds exactly the oracle's meshes") {
-  const QuadMesh b = test::boundary("block_2x2x1.mesh");
-  compare_all({{"block_2x2x1", b, 3, 1},
-               {"block_2x2x1", b, 4, 0},
-               {"block_2x2x1", b, 8, 0},
-               {"block_2x2x1", b, 8, 4, true}});
+  compare_bundled("block_2x2x1", {{3, 1}, {4, 0}, {8, 0}, {8, 4, true}});
 }
 
 TEST_CASE("oracle: polycubes of 3 cubes: the search finds exactly the oracle's meshes") {
