@@ -42,13 +42,13 @@ class FrontBound : public HexRule {
   /// Whether face f is known to close a front quad (1), to be new (0), or
   /// not known yet (-1).
   int face_status(int f) const;
-  /// The least number of faces of this hexahedron that must close a front
-  /// quad, for a front of `front` quads and `after` hexahedra after it.
-  static long least_closing(int front, int after, bool bound);
   /// Every face not known yet must close a front quad.
   Gecode::ExecStatus force_closing(Gecode::Space& home, const int* status);
 
  public:
+  /// The least number of faces of a hexahedron that must close a front
+  /// quad, for a front of `front` quads and `after` hexahedra after it.
+  static long least_closing(int front, int after, bool bound);
   /// `slots`: the most hexahedra a mesh may have; `bound`: the front bound
   /// as well as the limit.
   static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex,

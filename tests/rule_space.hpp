@@ -1,0 +1,79 @@
+// hexcp tests: one rule of the model alone on a hand-made partial mesh.
+//
+// RuleSpace holds a partial-mesh state (propagators/mesh_state.hpp) into
+// which a test folds hexahedra, then glues the hexahedron under
+// construction to a front quad and posts a single rule on it, as the model
+// would (model/hex_space.cpp): the free vertices range over every label of
+// the universe (no value precedence), minus what the rule's own `glued`
+// function rules out, if it has one.
+#pragma once
+
+#include <functional>
+#include <set>
+
+#include <gecode/int.hh>
+
+#include "propagators/mesh_state.hpp"
+#include "propagators/bit_ranges.hpp"
+
+namespace hexcp::test {
+
+using GluedFn = std::function<void(const PartialMesh&, const prop::Glued&, prop::GluedRows)>;
+using PostFn = std::function<Gecode::ExecStatus(Gecode::Space&, const prop::HexVars&, const prop::MeshStateHandle&, int)>;
+
+class RuleSpace : public Gecode::Space {
+ public:
+  prop::MeshStateHandle state;
+  Gecode::IntVarArray x;
+
+  RuleSpace(const Problem& pb, PartialMesh::Parts parts) {
+    bool ok = false;
+    parts.precedence = false;  // every label of the universe, as the oracle lists them
+    state = prop::MeshStateHandle(new (*this) prop::MeshState(*this, pb, parts, &ok));
+    if (!ok) fail();
+  }
+  RuleSpace(RuleSpace& s) : Space(s) {
+    state.update(*this, s.state);
+    x.update(*this, s.x);
+  }
+  Gecode::Space* copy() override { return new RuleSpace(*this); }
+
+  const PartialMesh& mesh() const { return state.mesh(); }
+  bool fold(const Hex& h) { return state.state().add_hex(*this, h); }
+
+  /// Glues the hexahedron under construction to g and posts `post` on it;
+  /// false if the space failed.
+  bool glue(const prop::Glued& g, const GluedFn& glued, const PostFn& post) {
+    const PartialMesh& m = mesh();
+    const int w = m.words(), limit = m.label_limit();
+    bits::Word forb[4 * bits::words_for(Problem::max_labels)];
+    bits::clear(forb, 4 * w);
+    if (glued) glued(m, g, forb);
+    Gecode::IntVarArgs v(8);
+    for (int i = 0; i < 4; ++i) v[i] = Gecode::IntVar(*this, g[i], g[i]);
+    for (int j = 0; j < 4; ++j) {
+      v[4 + j] = Gecode::IntVar(*this, 0, limit - 1);
+      prop::BitRanges it(forb + static_cast<std::size_t>(j) * w, limit);
+      if (Gecode::me_failed(Gecode::Int::IntView(v[4 + j]).minus_r(*this, it, false))) {
+        fail();
+        return false;
+      }
+    }
+    x = Gecode::IntVarArray(*this, v);
+    if (post(*this, v, state, m.num_hexes()) == Gecode::ES_FAILED) fail();
+    return status() != Gecode::SS_FAILED;
+  }
+
+  /// Fixes position i and propagates; false if the space failed.
+  bool fix(int i, int label) {
+    Gecode::rel(*this, x[i], Gecode::IRT_EQ, label);
+    return status() != Gecode::SS_FAILED;
+  }
+  std::set<int> dom(int i) const {
+    std::set<int> s;
+    for (Gecode::IntVarValues it(x[i]); it(); ++it) s.insert(it.val());
+    return s;
+  }
+};
+
+}  // namespace hexcp::test

@@ -1,0 +1,406 @@
+// hexcp tests: each rule of the model alone, against the brute-force oracle
+// (tests/oracle.hpp), on partial meshes and partial assignments of the
+// hexahedron under construction.
+//
+// Scenarios: a prefix of a mesh the search found (in construction order, so
+// a partial mesh the model builds), a front quad to glue the next
+// hexahedron to (the mesh's next one, or any open quad), and some of the free
+// vertices fixed (to the next hexahedron's labels, or at random). For each
+// rule, posted alone (tests/rule_space.hpp):
+//  - sound: every label it removes from a position (from the whole label
+//    universe, its own glued-vertex pruning included) is a label no valid
+//    completion of the partial mesh uses there, by the oracle's definition
+//    of a mesh; if it fails, there is no valid completion. Bipartite and
+//    Z2Homology are sound for balls only, so for them "valid" also asks the
+//    completed mesh to have a bipartite vertex graph, or even 2-cycles;
+//  - it makes the pruning its header claims, on the domains it leaves.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <string>
+
+#include "mesh/glue_candidates.hpp"
+#include "mesh/hex_pattern.hpp"
+#include "mesh/topology.hpp"
+#include "oracle.hpp"
+#include "propagators/bipartite.hpp"
+#include "propagators/distinct_vertices.hpp"
+#include "propagators/edge_diagonal_disjoint.hpp"
+#include "propagators/face_match.hpp"
+#include "propagators/front_bound.hpp"
+#include "propagators/front_lookahead.hpp"
+#include "propagators/z2_homology.hpp"
+#include "model_util.hpp"
+#include "rule_space.hpp"
+#include "search_util.hpp"
+
+using namespace hexcp;
+using namespace hexcp::test;
+
+namespace {
+
+struct Scenario {
+  std::vector<Hex> placed;
+  prop::Glued g;
+  std::vector<std::pair<int, int>> fixes;  ///< (position 4..7, label)
+};
+
+/// What the completions use at each position: over all of them, over the
+/// bipartite ones, over those with even 2-cycles.
+struct Support {
+  std::array<std::set<int>, 8> any, bipartite, even;
+};
+
+enum class Invariant { None, Bipartite, Even };
+
+Support support_of(const oracle::Oracle& o, const Scenario& sc) {
+  oracle::PartialHex slot = oracle::free_hex;
+  for (int i = 0; i < 4; ++i) slot[i] = sc.g[i];
+  for (auto [i, v] : sc.fixes) slot[i] = v;
+  Support s;
+  o.for_each_slot_completion(sc.placed, slot, [&](const oracle::Mesh& m, const Hex& t) {
+    const bool bip = oracle::vertex_graph_bipartite(m), even = oracle::every_2cycle_even(m);
+    for (int j = 0; j < 8; ++j) {
+      s.any[j].insert(t[j]);
+      if (bip) s.bipartite[j].insert(t[j]);
+      if (even) s.even[j].insert(t[j]);
+    }
+    return true;
+  });
+  return s;
+}
+
+/// Scenarios from the meshes of one instance (seeded, so the same each run).
+std::vector<Scenario> scenarios(const Problem& pb, unsigned seed, int count) {
+  const Found f = search(pb);
+  REQUIRE(!f.meshes.empty());
+  std::mt19937 rng(seed);
+  std::vector<Scenario> out;
+  while (static_cast<int>(out.size()) < count) {
+    const auto& mesh = f.meshes[rng() % f.meshes.size()];
+    Scenario sc;
+    const int k = static_cast<int>(rng() % mesh.size());
+    sc.placed.assign(mesh.begin(), mesh.begin() + k);
+    const Hex& next = mesh[k];
+    const bool along = rng() % 2 == 0;  // the mesh's next hexahedron, or any front quad
+    if (along) {
+      sc.g = {next[0], next[1], next[2], next[3]};
+    } else {
+      PartialMesh m;
+      HeapArena a;
+      PartialMesh::Parts parts;
+      parts.precedence = false;
+      REQUIRE(m.init(a, pb, parts));
+      for (const Hex& h : sc.placed) REQUIRE(m.add_hex(a, h));
+      std::vector<int> open;
+      for (int r = 0; r < m.front().records(); ++r)
+        if (m.front().is_open(r)) open.push_back(r);
+      sc.g = glued_labels(m, open[rng() % open.size()]);
+    }
+    for (int i = 4; i < 8; ++i)
+      if (rng() % 3 == 0) sc.fixes.push_back({i, along && rng() % 2 ? next[i] : static_cast<int>(rng() % pb.labels())});
+    out.push_back(sc);
+  }
+  return out;
+}
+
+/// Scenarios from random walks of the model: hexahedra glued to random
+/// front quads with random labels among what the model's rules leave, so
+/// partial meshes that the model accepts but that may not complete.
+std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::vector<Scenario> out;
+  for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 20 * count; ++attempt) {
+    NullSink sink;
+    HexSpace space(pb, ModelOptions{}, sink);
+    Scenario sc;
+    const int steps = 1 + static_cast<int>(rng() % std::max(1, pb.slots() - 1));
+    for (int step = 0; step < steps && space.status() != Gecode::SS_FAILED; ++step) {
+      const PartialMesh& m = space.mesh();
+      std::vector<int> open;
+      for (int r = 0; r < m.front().records(); ++r)
+        if (m.front().is_open(r)) open.push_back(r);
+      if (open.empty() || m.num_hexes() + 1 >= pb.slots()) break;
+      const auto g = glued_labels(m, open[rng() % open.size()]);
+      const Gecode::IntVarArgs x = space.glue(g);
+      Hex h{g[0], g[1], g[2], g[3], 0, 0, 0, 0};
+      for (int i = 4; i < 8 && space.status() != Gecode::SS_FAILED; ++i) {
+        std::vector<int> dom;
+        for (Gecode::IntVarValues it(x[i]); it(); ++it) dom.push_back(it.val());
+        h[i] = dom[rng() % dom.size()];
+        Gecode::rel(space, x[i], Gecode::IRT_EQ, h[i]);
+      }
+      if (space.status() == Gecode::SS_FAILED || !space.fold(h)) break;
+      sc.placed.push_back(h);
+    }
+    if (sc.placed.empty()) continue;
+    // The state after the walk (replayed: the walk's space may have failed).
+    PartialMesh m;
+    HeapArena a;
+    PartialMesh::Parts parts;
+    parts.precedence = false;
+    REQUIRE(m.init(a, pb, parts));
+    for (const Hex& h : sc.placed) REQUIRE(m.add_hex(a, h));
+    std::vector<int> open;
+    for (int r = 0; r < m.front().records(); ++r)
+      if (m.front().is_open(r)) open.push_back(r);
+    if (open.empty()) continue;
+    sc.g = glued_labels(m, open[rng() % open.size()]);
+    out.push_back(sc);
+  }
+  return out;
+}
+
+struct Rule {
+  const char* name;
+  GluedFn glued;
+  PostFn post;
+  Invariant invariant;
+  PartialMesh::Parts parts;
+  /// CHECKs the pruning the rule's header claims, on a space that did not fail.
+  std::function<void(const RuleSpace&, const Problem&)> claims;
+};
+
+/// What a rule did over the scenarios: labels removed, failures.
+struct Effect {
+  long removed = 0, failed = 0;
+};
+
+/// Runs `rule` on a scenario and checks it against the completions' support.
+void check_rule(const Rule& rule, const Problem& pb, const Scenario& sc, const Support& sup, Effect& e) {
+  RuleSpace s(pb, rule.parts);
+  for (const Hex& h : sc.placed) REQUIRE(s.fold(h));
+  bool alive = s.glue(sc.g, rule.glued, rule.post);
+  for (auto [i, v] : sc.fixes) alive = alive && s.fix(i, v);
+  const auto& support = rule.invariant == Invariant::None       ? sup.any
+                        : rule.invariant == Invariant::Bipartite ? sup.bipartite
+                                                                 : sup.even;
+  if (!alive) {
+    // Failing is sound only if nothing completes.
+    for (const auto& js : support) CHECK(js.empty());
+    ++e.failed;
+    return;
+  }
+  for (int j = 4; j < 8; ++j) {
+    const std::set<int> d = s.dom(j);
+    const bool set_by_test = std::any_of(sc.fixes.begin(), sc.fixes.end(), [j](auto f) { return f.first == j; });
+    if (!set_by_test) e.removed += pb.labels() - static_cast<long>(d.size());
+    for (int v = 0; v < pb.labels(); ++v) {
+      if (d.count(v) || !support[j].count(v)) continue;
+      CAPTURE(j);
+      CAPTURE(v);
+      FAIL_CHECK("removed a label a valid completion uses");
+    }
+  }
+  rule.claims(s, pb);
+}
+
+// ---- what each rule's header claims ----------------------------------------
+
+std::vector<int> fixed_positions(const RuleSpace& s) {
+  std::vector<int> f;
+  for (int i = 0; i < 8; ++i)
+    if (s.x[i].assigned()) f.push_back(i);
+  return f;
+}
+
+void edd_claims(const RuleSpace& s, const Problem& pb) {
+  const PairRelations rel = s.mesh().relations();
+  for (int i : fixed_positions(s))
+    for (int j = 0; j < 8; ++j) {
+      if (j == i || s.x[j].assigned()) continue;
+      bits::Word forb[bits::words_for(Problem::max_labels)];
+      bits::clear(forb, pb.words());
+      rel.forbidden_into(forb, cube::kind[i][j], s.x[i].val());
+      for (int v : s.dom(j)) CHECK_FALSE(bits::test(forb, v));
+    }
+}
+
+void distinct_claims(const RuleSpace& s, const Problem&) {
+  for (int i : fixed_positions(s))
+    for (int j = 0; j < 8; ++j)
+      if (j != i) CHECK(s.dom(j).count(s.x[i].val()) == 0);
+}
+
+void face_match_claims(const RuleSpace& s, const Problem& pb) {
+  const PartialMesh& m = s.mesh();
+  for (const auto& fc : cube::faces)
+    for (int d = 0; d < 4; ++d) {
+      const int u = fc[d], s1 = fc[(d + 1) & 3], w = fc[(d + 2) & 3], s3 = fc[(d + 3) & 3];
+      if (!s.x[u].assigned()) continue;
+      const int a = s.x[u].val();
+      bits::Word closed[bits::words_for(Problem::max_labels)];
+      bits::clear(closed, pb.words());
+      m.relations().quad_diagonals_into(closed, a);
+      bits::and_not_into(closed, m.front().open_partners(a), pb.words());
+      for (int c : s.dom(w)) {
+        CHECK_FALSE(bits::test(closed, c));  // no partner through a closed quad
+        int rot;
+        const int q = m.front().find(a, c, &rot);
+        if (q < 0) continue;
+        // Through an open quad: its sides can still be the face's.
+        CHECK(s.dom(s1).count(m.front()[q].v[(rot + 1) & 3]) == 1);
+        CHECK(s.dom(s3).count(m.front()[q].v[(rot + 3) & 3]) == 1);
+      }
+    }
+}
+
+void bipartite_claims(const RuleSpace& s, const Problem&) {
+  const ColourClasses& cc = s.mesh().colours();
+  for (int i : fixed_positions(s)) {
+    const int c = cc.class_of(s.x[i].val());
+    if (c < 0) continue;
+    const int off = cc.colour_of(s.x[i].val()) ^ cube::colour[i];
+    for (int j = 0; j < 8; ++j)
+      if (!s.x[j].assigned())
+        for (int v : s.dom(j))
+          if (cc.class_of(v) == c) CHECK(cc.colour_of(v) == (off ^ cube::colour[j]));
+  }
+}
+
+void homology_claims(const RuleSpace& s, const Problem& pb) {
+  // The fixed faces close no odd 2-cycle with the quads of the partial mesh.
+  std::vector<Quad> q = pb.boundary().quads();
+  for (const Hex& h : s.mesh().hexes())
+    for (const Quad& f : hex_faces(h)) q.push_back(f);
+  for (const auto& fc : cube::faces) {
+    bool fixed = true;
+    for (int i : fc) fixed = fixed && s.x[i].assigned();
+    if (fixed) q.push_back({s.x[fc[0]].val(), s.x[fc[1]].val(), s.x[fc[2]].val(), s.x[fc[3]].val()});
+  }
+  CHECK(odd_2cycle(q) % 2 == 0);
+}
+
+void front_bound_claims(const RuleSpace& s, const Problem& pb) {
+  const PartialMesh& m = s.mesh();
+  const int after = pb.slots() - m.num_hexes() - 1;
+  const long c_min = prop::FrontBound::least_closing(m.front().size(), after, true);
+  int known_new = 0;
+  for (const auto& fc : cube::faces)
+    for (int d = 0; d < 2; ++d)
+      if (s.x[fc[d]].assigned() && s.x[fc[d + 2]].assigned()) {
+        const int a = s.x[fc[d]].val(), b = s.x[fc[d + 2]].val();
+        if (!m.relations().has(PairRelations::DQ, a, b)) {
+          ++known_new;
+          break;
+        }
+      }
+  CHECK(6 - known_new >= c_min);  // else it fails
+}
+
+void lookahead_claims(const RuleSpace& s, const Problem&) {
+  const PartialMesh& m = s.mesh();
+  const int glued = m.front().find(s.x[0].val(), s.x[2].val());
+  for (int r = 0; r < m.front().records(); ++r)
+    if (r != glued && m.front().is_open(r)) CHECK(glue_score(m, r).fewest > 0);
+}
+
+template <class R>
+PostFn poster() {
+  return [](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
+    return R::post(home, x, st, k);
+  };
+}
+
+std::vector<Rule> rules(const Problem& pb) {
+  PartialMesh::Parts plain, colours, cycles;
+  colours.colours = true;
+  cycles.cycles = true;
+  const int slots = pb.slots();
+  return {
+      {"EdgeDiagonalDisjoint", prop::EdgeDiagonalDisjoint::glued, poster<prop::EdgeDiagonalDisjoint>(),
+       Invariant::None, plain, edd_claims},
+      {"DistinctVertices", prop::DistinctVertices::glued, poster<prop::DistinctVertices>(), Invariant::None,
+       plain, distinct_claims},
+      {"FaceMatch", prop::FaceMatch::glued, poster<prop::FaceMatch>(), Invariant::None, plain,
+       face_match_claims},
+      {"FrontBound", nullptr,
+       [slots](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
+         return prop::FrontBound::post(home, x, st, k, slots, true);
+       },
+       Invariant::None, plain, front_bound_claims},
+      {"FrontLookahead", nullptr, poster<prop::FrontLookahead>(), Invariant::None, plain, lookahead_claims},
+      {"Bipartite", prop::Bipartite::glued, poster<prop::Bipartite>(), Invariant::Bipartite, colours,
+       bipartite_claims},
+      {"Z2Homology", nullptr, poster<prop::Z2Homology>(), Invariant::Even, cycles, homology_claims},
+  };
+}
+
+/// Checks every rule on `count` scenarios of an instance (prefixes of
+/// meshes, or random walks of the model); adds what each did.
+void run_instance(const char* name, int h, int v, unsigned seed, int count, std::map<std::string, Effect>& effects,
+                  bool walks = false) {
+  CAPTURE(name);
+  const Problem pb(boundary(name), Limits{h, v});
+  const oracle::Oracle o(pb.boundary(), {h, pb.interior_bound()});
+  int checked = 0, completing = 0;
+  for (const Scenario& sc : walks ? walk_scenarios(pb, seed, count) : scenarios(pb, seed, count)) {
+    Support sup;
+    try {
+      sup = support_of(o, sc);
+    } catch (const std::domain_error&) {
+      continue;  // a detached component would fit: the oracle does not answer
+    }
+    ++checked;
+    completing += !sup.any[0].empty();
+    for (const Rule& r : rules(pb)) {
+      CAPTURE(r.name);
+      CAPTURE(sc.placed.size());
+      check_rule(r, pb, sc, sup, effects[r.name]);
+    }
+  }
+  CHECK(checked >= count / 2);
+  if (!walks) CHECK(completing >= checked / 4);  // scenarios with completions, not only dead ends
+}
+
+/// The rules named did something in the scenarios: the test exercises them.
+void require_effects(const std::map<std::string, Effect>& effects, const std::vector<std::string>& names) {
+  for (const auto& [name, e] : effects) MESSAGE(name << ": " << e.removed << " labels removed, " << e.failed << " failures");
+  for (const std::string& name : names) {
+    CAPTURE(name);
+    REQUIRE(effects.count(name) == 1);
+    CHECK(effects.at(name).removed + effects.at(name).failed > 0);
+  }
+}
+
+const std::vector<std::string> domain_rules{"EdgeDiagonalDisjoint", "DistinctVertices", "FaceMatch", "Bipartite",
+                                            "Z2Homology"};
+
+}  // namespace
+
+TEST_CASE("rules: each rule alone removes only labels no valid completion uses (cube, 2x1x1)") {
+  std::map<std::string, Effect> effects;
+  run_instance("cube.mesh", 7, 3, 1, sanitized ? 10 : 60, effects);
+  run_instance("block_2x1x1.mesh", 6, 3, 2, sanitized ? 10 : 60, effects);
+  require_effects(effects, domain_rules);
+}
+
+TEST_CASE("rules: each rule alone removes only labels no valid completion uses (3x1x1, 2x2x1)") {
+  std::map<std::string, Effect> effects;
+  run_instance("block_3x1x1.mesh", 8, 4, 3, sanitized ? 10 : 60, effects);
+  run_instance("block_2x2x1.mesh", 8, 2, 4, sanitized ? 10 : 60, effects);
+  require_effects(effects, domain_rules);
+}
+
+TEST_CASE("rules: each rule alone removes only labels no valid completion uses (tight limits)") {
+  // The hexahedron limit, the front bound and the look-ahead bite where the
+  // limits leave little room: few hexahedra, few or no interior labels.
+  std::map<std::string, Effect> effects;
+  run_instance("block_2x1x1.mesh", 2, 0, 5, sanitized ? 10 : 40, effects);
+  run_instance("block_3x1x1.mesh", 3, 0, 6, sanitized ? 10 : 40, effects);
+  run_instance("block_2x2x1.mesh", 4, 0, 7, sanitized ? 10 : 40, effects);
+  run_instance("block_3x1x1.mesh", 5, 1, 8, sanitized ? 10 : 40, effects);
+  run_instance("cube.mesh", 3, 2, 9, sanitized ? 10 : 40, effects);
+  require_effects(effects, {"FrontBound"});
+}
+
+TEST_CASE("rules: each rule alone removes only labels no valid completion uses (random walks of the model)") {
+  // Partial meshes that need not complete: where the look-ahead bites.
+  std::map<std::string, Effect> effects;
+  run_instance("block_2x2x1.mesh", 6, 1, 10, sanitized ? 20 : 100, effects, true);
+  run_instance("block_2x2x1.mesh", 5, 2, 11, sanitized ? 20 : 100, effects, true);
+  run_instance("block_3x1x1.mesh", 5, 1, 12, sanitized ? 20 : 100, effects, true);
+  require_effects(effects, {"FrontLookahead", "FrontBound", "EdgeDiagonalDisjoint", "FaceMatch"});
+}
