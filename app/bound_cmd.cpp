@@ -89,7 +89,7 @@ int cmd_bound(const std::vector<std::string>& args) {
                                                        : 8 * level};
     std::unique_ptr<Problem> pb;
     try {
-      pb = std::make_unique<Problem>(boundary, lim);
+      pb = std::make_unique<Problem>(boundary, lim, mo.label_bound);
     } catch (const InputError& e) {
       std::cerr << "hexcp bound: " << e.what() << "\n";
       return exit_usage;

@@ -160,7 +160,7 @@ int cmd_search(const std::vector<std::string>& given) {
   std::unique_ptr<Problem> pb;
   try {
     QuadMesh b = QuadMesh::from_data(read_mesh(file));
-    pb = std::make_unique<Problem>(std::move(b), Limits{max_hexes, max_interior});
+    pb = std::make_unique<Problem>(std::move(b), Limits{max_hexes, max_interior}, mo.label_bound);
     (void)resolve_rules(*pb, mo);
   } catch (const InputError& e) {
     std::cerr << "hexcp search: " << e.what() << "\n";
@@ -281,6 +281,8 @@ int cmd_search(const std::vector<std::string>& given) {
         .str("work_dir", work_dir)
         .strs("warnings", st.warnings)
         .raw("quality", geometry.json())
+        .unum("state_copies", st.state_copies)
+        .real("state_bytes_per_copy", st.state_bytes_per_copy)
         .boolean("interrupted", st.interrupted);
     std::cout << j.dump() << std::endl;
   }

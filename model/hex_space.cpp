@@ -95,6 +95,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
 
 std::vector<std::string> RuleSet::names() const {
   std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match", "hex-limit"};
+  if (label_bound) r.push_back("label-bound");
   if (front_bound) r.push_back("front-bound");
   if (front_lookahead) r.push_back("front-lookahead");
   if (const char* p = precedence_name(precedence)) r.push_back(p);
@@ -116,6 +117,7 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.front_lookahead = opt.front_lookahead;
   r.precedence = opt.precedence;
   r.gecode_distinct = opt.gecode_distinct;
+  r.label_bound = opt.label_bound;
   const branch::FrontHeuristic* h =
       opt.front.empty() ? branch::front_heuristics().front() : branch::find_front_heuristic(opt.front);
   if (!h) {

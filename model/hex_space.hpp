@@ -54,6 +54,10 @@ struct ModelOptions {
   /// in their headers), Off drops them.
   Switch bipartite = Switch::Auto;
   Switch homology = Switch::Auto;
+  /// The label universe nb + min(V, 4 (H - 1)) (Problem::label_bound_proof);
+  /// off: nb + V, to measure it (--no-label-bound). Read by whoever builds
+  /// the Problem (Problem's tight_labels).
+  bool label_bound = true;
 };
 
 /// The rules actually posted for a problem and options (Auto resolved).
@@ -65,6 +69,7 @@ struct RuleSet {
   bool bipartite = false;
   bool homology = false;
   bool forbidden_edges = false;
+  bool label_bound = true;
   std::string front, vertex_order, value_order;
   std::vector<std::string> names() const;  ///< for reports: every rule on
 };

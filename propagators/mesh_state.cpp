@@ -2,10 +2,21 @@
 #include "propagators/mesh_state.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "mesh/glue_candidates.hpp"
 
 namespace hexcp::prop {
+
+namespace {
+
+std::atomic<std::uint64_t> state_copies{0}, state_bytes{0};
+
+}  // namespace
+
+MeshState::CopyCount MeshState::copies() {
+  return {state_copies.load(std::memory_order_relaxed), state_bytes.load(std::memory_order_relaxed)};
+}
 
 MeshState::MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts parts, bool* ok)
     : LocalObject(home) {
@@ -16,6 +27,8 @@ MeshState::MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts pa
 MeshState::MeshState(Gecode::Space& home, MeshState& o) : LocalObject(home, o) {
   SpaceArena arena(home);
   mesh_.copy_from(arena, o.mesh_);
+  state_copies.fetch_add(1, std::memory_order_relaxed);
+  state_bytes.fetch_add(mesh_.bytes_used(), std::memory_order_relaxed);
   if (!o.scored_) return;
   scored_ = true;
   if (mesh_.front().records() == o.mesh_.front().records()) {

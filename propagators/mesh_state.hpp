@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include <gecode/kernel.hh>
 
@@ -56,6 +57,14 @@ class GluedRules {
 
 class MeshState : public Gecode::LocalObject {
  public:
+  /// Copies of states made by this process so far, and their bytes (the
+  /// used part, PartialMesh::bytes_used): what a clone of a space copies
+  /// besides Gecode's own actors and variables.
+  struct CopyCount {
+    std::uint64_t copies = 0, bytes = 0;
+  };
+  static CopyCount copies();
+
   /// The boundary of pb alone; *ok is false if a kept part already fails
   /// on the boundary (PartialMesh::init).
   MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts parts, bool* ok);

@@ -3,6 +3,7 @@
 #include "search/decompose.hpp"
 #include "search/decomposed.hpp"
 #include "search/engine_parts.hpp"
+#include "propagators/mesh_state.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -146,6 +147,7 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
   bool stopped = false;
   if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
     if (threads > 1) st.engine = "gecode";
+    const auto before = prop::MeshState::copies();
     Gecode::DFS<HexSpace> engine(root, so);
     // Every solution is taken by the collector inside the search, so the
     // engine itself returns none; next() returns null when the tree is
@@ -153,6 +155,11 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
     while (HexSpace* sol = engine.next()) delete sol;
     s = engine.statistics();
     stopped = engine.stopped();
+    const auto after = prop::MeshState::copies();
+    if (threads == 1 && after.copies > before.copies) {
+      st.state_copies = after.copies - before.copies;
+      st.state_bytes_per_copy = static_cast<double>(after.bytes - before.bytes) / st.state_copies;
+    }
   } else {
     st.engine = "threads";
     SplitResult r = split_search(root, so, threads, opt.split, stop);

@@ -88,6 +88,10 @@ struct SearchStats {
   bool plan_resumed = false;              ///< the plan was read, not made
   std::vector<std::string> warnings;      ///< e.g. damaged journal records dropped
   unsigned ranks = 0;                     ///< MPI: the number of processes
+  /// Partial-mesh states copied by clones in this process, and their mean
+  /// size in bytes (counted for the one-thread engine only: 0 otherwise).
+  std::uint64_t state_copies = 0;
+  double state_bytes_per_copy = 0;
   bool mpi_worker = false;                ///< MPI: this process was a worker; report nothing
 };
 

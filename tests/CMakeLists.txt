@@ -32,5 +32,8 @@ add_test(NAME bench.smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/search_lev
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "cube.mesh,hexes,1,1,1,True")
 add_test(NAME bench.suite_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/suite.py $<TARGET_FILE:hexcp> --smoke --cap 30)
 set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all strategies that finished agree")
+add_test(NAME bench.anchor_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/anchor_levels.py $<TARGET_FILE:hexcp>
+         --smoke --series spindle-V --anchor none --cap 30 --out ${CMAKE_CURRENT_BINARY_DIR}/anchor_smoke)
+set_tests_properties(bench.anchor_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "anchor levels: 2 rows")
 add_test(NAME bench.parallel_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/parallel.py $<TARGET_FILE:hexcp> --smoke)
 set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "parallel benchmark: all runs agree")

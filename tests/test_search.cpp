@@ -253,3 +253,24 @@ TEST_CASE("search: a solution limit with several threads stops at the limit") {
     CHECK(f.stats.engine == "threads");
   }
 }
+
+TEST_CASE("search: the label universe nb + min(V, 4 (H - 1)) loses no mesh") {
+  // Problem::label_bound_proof: a mesh of h hexahedra has at most 4 (h - 1)
+  // interior vertices. The plain universe nb + V must find the same meshes.
+  for (auto [name, h, v] : {std::tuple{"cube.mesh", 3, 12}, std::tuple{"block_2x1x1.mesh", 4, 20},
+                            std::tuple{"block_3x1x1.mesh", 5, 30}, std::tuple{"block_2x2x1.mesh", 6, 25},
+                            std::tuple{"pyramid.mesh", 6, 40}}) {
+    const std::string instance = name;
+    INFO(instance);
+    const Problem tight(boundary(name), Limits{h, v});
+    const Problem plain(boundary(name), Limits{h, v}, false);
+    CHECK(tight.interior_bound() == std::min(v, 4 * (tight.slots() - 1)));
+    CHECK(plain.interior_bound() == v);
+    CHECK(tight.labels() < plain.labels());
+    const Found a = search(tight), b = search(plain);
+    CHECK(a.stats.complete);
+    CHECK(b.stats.complete);
+    CHECK(canonical_set(a, tight.nb()) == canonical_set(b, plain.nb()));
+    CHECK(a.stats.nodes <= b.stats.nodes);
+  }
+}
