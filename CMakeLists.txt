@@ -84,6 +84,34 @@ if(HEXCP_MPI)
 endif()
 message(STATUS "hexcp: MPI search: ${HEXCP_HAVE_MPI}")
 
+# Gecode 6.2's parallel DFS with its termination race fixed (search/gecode_par/,
+# docs/gecode-par-dfs-race.md): a build step copies the installed headers of
+# the engine with the one-line fix into the build tree, and stops the build
+# if they are not the Gecode 6.2.0 headers the fix was made for.
+set(HEXCP_GECODE_PAR_DIR ${CMAKE_CURRENT_BINARY_DIR}/gecode_par_fixed)
+set(HEXCP_GECODE_PAR_HEADERS)
+foreach(h engine.hh engine.hpp dfs.hh dfs.hpp path.hh path.hpp)
+  list(APPEND HEXCP_GECODE_PAR_HEADERS ${HEXCP_GECODE_PAR_DIR}/hexcp_gecode_par/${h})
+endforeach()
+add_custom_command(
+  OUTPUT ${HEXCP_GECODE_PAR_HEADERS}
+  COMMAND ${CMAKE_COMMAND} -DGECODE_INCLUDE_DIR=${Gecode_INCLUDE_DIR} -DOUT_DIR=${HEXCP_GECODE_PAR_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/search/gecode_par/patch_gecode_par.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/search/gecode_par/patch_gecode_par.cmake
+          ${Gecode_INCLUDE_DIR}/gecode/search/par/engine.hh ${Gecode_INCLUDE_DIR}/gecode/search/par/engine.hpp
+          ${Gecode_INCLUDE_DIR}/gecode/search/par/dfs.hh ${Gecode_INCLUDE_DIR}/gecode/search/par/dfs.hpp
+          ${Gecode_INCLUDE_DIR}/gecode/search/par/path.hh ${Gecode_INCLUDE_DIR}/gecode/search/par/path.hpp
+  COMMENT "Patching Gecode 6.2's parallel DFS (Worker::steal: busy before the victim's lock is released)"
+  VERBATIM)
+add_library(hexcp_gecode_par STATIC search/gecode_par/fixed_dfs.cpp ${HEXCP_GECODE_PAR_HEADERS})
+target_include_directories(hexcp_gecode_par PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hexcp_gecode_par SYSTEM PRIVATE ${HEXCP_GECODE_PAR_DIR})
+target_link_libraries(hexcp_gecode_par PUBLIC Gecode::search Gecode::kernel)
+
+# The reproducer of the race (stock engine against the fixed one).
+add_executable(gecode_par_race bench/gecode_par_race.cpp)
+target_link_libraries(gecode_par_race PRIVATE hexcp_gecode_par Gecode::minimodel Gecode::int)
+
 file(GLOB HEXCP_SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
 list(REMOVE_ITEM HEXCP_SEARCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_search.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_none.cpp)
@@ -93,15 +121,20 @@ else()
   list(APPEND HEXCP_SEARCH_SOURCES search/mpi_none.cpp)
 endif()
 add_library(hexcp_search STATIC ${HEXCP_SEARCH_SOURCES})
-target_link_libraries(hexcp_search PUBLIC hexcp_model)
+target_link_libraries(hexcp_search PUBLIC hexcp_model PRIVATE hexcp_gecode_par)
 if(HEXCP_HAVE_MPI)
   target_link_libraries(hexcp_search PRIVATE Boost::mpi MPI::MPI_CXX)
 endif()
 
+# The command: its parts are a library (the fuzz test calls the job reader),
+# main.cpp the program.
 file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-add_executable(hexcp ${HEXCP_APP_SOURCES})
-target_link_libraries(hexcp PRIVATE hexcp_search Boost::program_options)
-target_compile_definitions(hexcp PRIVATE HEXCP_VERSION="${PROJECT_VERSION}")
+list(REMOVE_ITEM HEXCP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+add_library(hexcp_app STATIC ${HEXCP_APP_SOURCES})
+target_link_libraries(hexcp_app PUBLIC hexcp_search Boost::program_options)
+target_compile_definitions(hexcp_app PUBLIC HEXCP_VERSION="${PROJECT_VERSION}")
+add_executable(hexcp app/main.cpp)
+target_link_libraries(hexcp PRIVATE hexcp_app)
 
 file(GLOB HEXCP_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)
 foreach(src IN LISTS HEXCP_EXAMPLES)

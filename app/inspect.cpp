@@ -103,6 +103,188 @@ RuleVerdict homology_verdict(const QuadMesh& m, bool on) {
   return v;
 }
 
+/// The surface's figures and verdicts, for `hexcp info`.
+struct SurfaceInfo {
+  bool known = false, exists = false;
+  std::string verdict;
+  RuleVerdict bipartite, homology;
+  std::vector<int> genus, component_quads;
+  std::vector<std::string> parity;
+};
+
+SurfaceInfo surface_info(const QuadMesh& m, const Problem& pb) {
+  SurfaceInfo info;
+  info.verdict = existence(m, &info.known, &info.exists);
+  const RuleSet defaults = resolve_rules(pb, ModelOptions{});
+  info.bipartite = bipartite_verdict(m, defaults.bipartite);
+  info.homology = homology_verdict(m, defaults.homology);
+  for (auto& c : m.components()) {
+    info.genus.push_back(c.genus);
+    info.component_quads.push_back(static_cast<int>(c.quads.size()));
+    info.parity.push_back(c.quads.size() % 2 ? "odd" : "even");
+  }
+  return info;
+}
+
+void sound_json(Json& j, const std::string& k, int s) {
+  if (s < 0) j.null(k);
+  else j.boolean(k, s == 1);
+}
+
+void print_info_json(const std::string& file, const QuadMesh& m, const Problem& pb,
+                     const SurfaceInfo& info) {
+  Json j;
+  j.str("file", file)
+      .num("vertices", m.num_vertices())
+      .num("edges", m.num_edges())
+      .num("quads", m.num_quads())
+      .num("components", static_cast<long long>(m.components().size()))
+      .nums("genus", info.genus)
+      .nums("component_quads", info.component_quads)
+      .strs("quad_parity", info.parity)
+      .boolean("bipartite", m.bipartite())
+      .boolean("bounds_balls", m.bounds_balls())
+      .boolean("outward_known", m.outward_known())
+      .num("reoriented_quads", m.reoriented_quads());
+  if (info.known) j.boolean("mesh_exists", info.exists);
+  else j.null("mesh_exists");
+  j.str("existence", info.verdict).strs("obstructions", pb.obstructions());
+  j.boolean("bipartite_default", info.bipartite.on);
+  sound_json(j, "bipartite_sound", info.bipartite.sound);
+  j.str("bipartite_reason", info.bipartite.reason);
+  j.boolean("homology_default", info.homology.on);
+  sound_json(j, "homology_sound", info.homology.sound);
+  j.str("homology_reason", info.homology.reason);
+  std::cout << j.dump() << "\n";
+}
+
+void print_info_text(const std::string& file, const QuadMesh& m, const Problem& pb,
+                     const SurfaceInfo& info) {
+  std::cout << file << ":\n"
+            << "  vertices " << m.num_vertices() << ", edges " << m.num_edges() << ", quads "
+            << m.num_quads() << "\n"
+            << "  components " << m.components().size() << "\n";
+  for (size_t c = 0; c < m.components().size(); ++c) {
+    const auto& k = m.components()[c];
+    std::cout << "    component " << c + 1 << ": " << k.vertices.size() << " vertices, "
+              << k.num_edges << " edges, " << k.quads.size() << " quads (" << info.parity[c]
+              << "), Euler characteristic " << k.euler << ", genus " << k.genus
+              << (k.bipartite ? ", bipartite" : ", not bipartite");
+    if (k.nesting > 0) std::cout << ", inside " << k.nesting << " other component(s)";
+    std::cout << "\n";
+  }
+  std::cout << "  vertex graph " << (m.bipartite() ? "bipartite" : "not bipartite") << "\n"
+            << "  orientation: "
+            << (m.outward_known() ? "outward (from coordinates)"
+                                  : "consistent (coordinates too flat to tell outward)")
+            << (m.reoriented_quads()
+                    ? ", " + std::to_string(m.reoriented_quads()) + " quads reversed"
+                    : "")
+            << "\n  " << info.verdict << "\n";
+  for (auto& o : pb.obstructions()) std::cout << "  no valid combinatorial mesh: " << o << "\n";
+  std::cout << "  search rules:\n"
+            << "    bipartite: " << info.bipartite.reason << "\n"
+            << "    z2-homology: " << info.homology.reason << "\n";
+}
+
+/// What `hexcp check` found in one solution file.
+struct CheckedSolution {
+  HexMeshReport mesh;
+  TopologyReport topology;
+  BallAnswer ball = BallAnswer::Unknown;
+  std::string read_error;  ///< the file could not be read (nothing else is set)
+  bool valid = false;        ///< readable and a valid mesh of the boundary
+  bool topology_ok = true;   ///< --topology: both invariants hold, and not shown a non-ball
+  bool bad = false;          ///< counts as a failure (exit 1)
+};
+
+CheckedSolution check_solution(const QuadMesh& b, const std::string& file, bool topology) {
+  CheckedSolution c;
+  try {
+    MeshData d = read_mesh(file);
+    const int nv = static_cast<int>(d.points.size());
+    c.mesh = check_hex_mesh(b, d.hexes, nv);
+    if (topology) c.topology = check_topology(b.quads(), d.hexes, nv);
+    // A 3-ball? Only meaningful for a valid mesh (shelling, then Regina).
+    if (topology && c.mesh.valid)
+      c.ball = ball_by_shelling(d.hexes) ? BallAnswer::Ball : regina_is_ball(d.hexes, nv);
+  } catch (const InputError& e) {
+    c.read_error = e.what();
+  }
+  c.valid = c.read_error.empty() && c.mesh.valid;
+  // On a boundary of balls both invariants are necessary: a mesh that
+  // fails one is a mesh of another 3-manifold.
+  c.topology_ok = !topology || !c.read_error.empty() ||
+                  (c.topology.bipartite && c.topology.even_2cycles && c.ball != BallAnswer::NotBall);
+  c.bad = !c.valid || (!c.topology_ok && b.bounds_balls());
+  return c;
+}
+
+std::string topology_line(const CheckedSolution& c, bool balls) {
+  const TopologyReport& t = c.topology;
+  std::string l = std::string("vertex graph ") + (t.bipartite ? "bipartite" : "NOT bipartite") +
+                  "; " +
+                  (t.even_2cycles ? "every 2-cycle has an even number of quads"
+                                  : "a 2-cycle with an odd number of quads (" +
+                                        std::to_string(t.odd_cycle_quads) + ")") +
+                  " (" + std::to_string(t.quads) + " quads, 2-cycle space of dimension " +
+                  std::to_string(t.cycle_rank) + ")";
+  if (!c.topology_ok && balls) l += ": NOT A MESH OF A BALL";
+  l += std::string("; a 3-ball: ") +
+       (c.ball == BallAnswer::Ball      ? "yes"
+        : c.ball == BallAnswer::NotBall ? "NO"
+                                        : "cannot tell (no Regina in this build)");
+  return l;
+}
+
+void print_check_json(const std::string& file, const CheckedSolution& c, bool topology) {
+  Json j;
+  j.str("file", file).boolean("valid", c.valid);
+  if (!c.read_error.empty()) {
+    j.strs("failures", {c.read_error});
+  } else {
+    const HexMeshReport& r = c.mesh;
+    j.num("hexes", r.hexes)
+        .num("vertices", r.vertices)
+        .num("interior_vertices", r.interior_vertices)
+        .num("edges", r.edges)
+        .num("faces", r.faces)
+        .num("euler", r.euler)
+        .boolean("mirrored", r.mirrored)
+        .strs("failures", r.failures);
+    if (topology)
+      j.boolean("bipartite", c.topology.bipartite)
+          .boolean("even_2cycles", c.topology.even_2cycles)
+          .num("odd_2cycle_quads", c.topology.odd_cycle_quads)
+          .num("z2_cycle_rank", c.topology.cycle_rank)
+          .boolean("topology_ok", c.topology_ok)
+          .raw("ball", c.ball == BallAnswer::Ball      ? "true"
+                       : c.ball == BallAnswer::NotBall ? "false"
+                                                       : "null");
+  }
+  std::cout << j.dump() << "\n";
+}
+
+void print_check_text(const std::string& s, const CheckedSolution& c, bool topology, bool balls) {
+  const HexMeshReport& r = c.mesh;
+  if (!c.read_error.empty()) {
+    std::cerr << "hexcp check: " << c.read_error << "\n";
+    return;
+  }
+  if (c.valid) {
+    std::cout << s << ": valid: " << r.hexes << (r.hexes == 1 ? " hexahedron, " : " hexahedra, ")
+              << r.interior_vertices
+              << (r.interior_vertices == 1 ? " interior vertex" : " interior vertices")
+              << ", Euler characteristic " << r.euler
+              << (r.mirrored ? " (mirrored: every hexahedron is inverted)" : "") << "\n";
+  } else {
+    std::cout << s << ": INVALID (" << r.failures.size() << " failure"
+              << (r.failures.size() == 1 ? "" : "s") << ")\n";
+    for (auto& f : r.failures) std::cout << "  " << s << ": " << f << "\n";
+  }
+  if (topology) std::cout << "  " << s << ": topology: " << topology_line(c, balls) << "\n";
+}
+
 }  // namespace
 
 int cmd_info(const std::vector<std::string>& args) {
@@ -118,73 +300,9 @@ int cmd_info(const std::vector<std::string>& args) {
   try {
     const QuadMesh m = QuadMesh::from_data(read_mesh(file));
     const Problem pb(m, Limits{0, 0});
-    bool known, exists;
-    const std::string verdict = existence(m, &known, &exists);
-    const RuleSet defaults = resolve_rules(pb, ModelOptions{});
-    const RuleVerdict bip = bipartite_verdict(m, defaults.bipartite);
-    const RuleVerdict hom = homology_verdict(m, defaults.homology);
-    auto sound_json = [](Json& j, const std::string& k, int s) {
-      if (s < 0) j.null(k);
-      else j.boolean(k, s == 1);
-    };
-    std::vector<int> genus, comp_quads;
-    std::vector<std::string> parity;
-    for (auto& c : m.components()) {
-      genus.push_back(c.genus);
-      comp_quads.push_back(static_cast<int>(c.quads.size()));
-      parity.push_back(c.quads.size() % 2 ? "odd" : "even");
-    }
-    if (vm.count("json")) {
-      Json j;
-      j.str("file", file)
-          .num("vertices", m.num_vertices())
-          .num("edges", m.num_edges())
-          .num("quads", m.num_quads())
-          .num("components", static_cast<long long>(m.components().size()))
-          .nums("genus", genus)
-          .nums("component_quads", comp_quads)
-          .strs("quad_parity", parity)
-          .boolean("bipartite", m.bipartite())
-          .boolean("bounds_balls", m.bounds_balls())
-          .boolean("outward_known", m.outward_known())
-          .num("reoriented_quads", m.reoriented_quads());
-      if (known) j.boolean("mesh_exists", exists);
-      else j.null("mesh_exists");
-      j.str("existence", verdict).strs("obstructions", pb.obstructions());
-      j.boolean("bipartite_default", bip.on);
-      sound_json(j, "bipartite_sound", bip.sound);
-      j.str("bipartite_reason", bip.reason);
-      j.boolean("homology_default", hom.on);
-      sound_json(j, "homology_sound", hom.sound);
-      j.str("homology_reason", hom.reason);
-      std::cout << j.dump() << "\n";
-    } else {
-      std::cout << file << ":\n"
-                << "  vertices " << m.num_vertices() << ", edges " << m.num_edges() << ", quads "
-                << m.num_quads() << "\n"
-                << "  components " << m.components().size() << "\n";
-      for (size_t c = 0; c < m.components().size(); ++c) {
-        const auto& k = m.components()[c];
-        std::cout << "    component " << c + 1 << ": " << k.vertices.size() << " vertices, "
-                  << k.num_edges << " edges, " << k.quads.size() << " quads (" << parity[c]
-                  << "), Euler characteristic " << k.euler << ", genus " << k.genus
-                  << (k.bipartite ? ", bipartite" : ", not bipartite");
-        if (k.nesting > 0) std::cout << ", inside " << k.nesting << " other component(s)";
-        std::cout << "\n";
-      }
-      std::cout << "  vertex graph " << (m.bipartite() ? "bipartite" : "not bipartite") << "\n"
-                << "  orientation: "
-                << (m.outward_known() ? "outward (from coordinates)"
-                                      : "consistent (coordinates too flat to tell outward)")
-                << (m.reoriented_quads() ? ", " + std::to_string(m.reoriented_quads()) +
-                                               " quads reversed"
-                                         : "")
-                << "\n  " << verdict << "\n";
-      for (auto& o : pb.obstructions()) std::cout << "  no valid combinatorial mesh: " << o << "\n";
-      std::cout << "  search rules:\n"
-                << "    bipartite: " << bip.reason << "\n"
-                << "    z2-homology: " << hom.reason << "\n";
-    }
+    const SurfaceInfo info = surface_info(m, pb);
+    if (vm.count("json")) print_info_json(file, m, pb, info);
+    else print_info_text(file, m, pb, info);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "hexcp info: " << e.what() << "\n";
@@ -218,85 +336,11 @@ int cmd_check(const std::vector<std::string>& args) {
   }
   int bad = 0, unreadable = 0;
   for (const auto& s : sols) {
-    HexMeshReport r;
-    TopologyReport t;
-    BallAnswer ball = BallAnswer::Unknown;
-    std::string read_error;
-    try {
-      MeshData d = read_mesh(s);
-      r = check_hex_mesh(b, d.hexes, static_cast<int>(d.points.size()));
-      if (topology) t = check_topology(b.quads(), d.hexes, static_cast<int>(d.points.size()));
-      // A 3-ball? Only meaningful for a valid mesh (shelling, then Regina).
-      if (topology && r.valid)
-        ball = ball_by_shelling(d.hexes)
-                   ? BallAnswer::Ball
-                   : regina_is_ball(d.hexes, static_cast<int>(d.points.size()));
-    } catch (const InputError& e) {
-      read_error = e.what();
-    }
-    const bool ok = read_error.empty() && r.valid;
-    // On a boundary of balls both invariants are necessary: a mesh that
-    // fails one is a mesh of another 3-manifold.
-    const bool topo_ok = !topology || !read_error.empty() ||
-                         (t.bipartite && t.even_2cycles && ball != BallAnswer::NotBall);
-    if (!ok || (!topo_ok && b.bounds_balls())) ++bad;
-    if (!read_error.empty()) ++unreadable;
-    auto topology_line = [&] {
-      std::string l = std::string("vertex graph ") + (t.bipartite ? "bipartite" : "NOT bipartite") +
-                      "; " +
-                      (t.even_2cycles
-                           ? "every 2-cycle has an even number of quads"
-                           : "a 2-cycle with an odd number of quads (" +
-                                 std::to_string(t.odd_cycle_quads) + ")") +
-                      " (" + std::to_string(t.quads) + " quads, 2-cycle space of dimension " +
-                      std::to_string(t.cycle_rank) + ")";
-      if (!topo_ok && b.bounds_balls()) l += ": NOT A MESH OF A BALL";
-      l += std::string("; a 3-ball: ") +
-           (ball == BallAnswer::Ball      ? "yes"
-            : ball == BallAnswer::NotBall ? "NO"
-                                          : "cannot tell (no Regina in this build)");
-      return l;
-    };
-    if (json) {
-      Json j;
-      j.str("file", s).boolean("valid", ok);
-      if (!read_error.empty()) {
-        j.strs("failures", {read_error});
-      } else {
-        j.num("hexes", r.hexes)
-            .num("vertices", r.vertices)
-            .num("interior_vertices", r.interior_vertices)
-            .num("edges", r.edges)
-            .num("faces", r.faces)
-            .num("euler", r.euler)
-            .boolean("mirrored", r.mirrored)
-            .strs("failures", r.failures);
-        if (topology)
-          j.boolean("bipartite", t.bipartite)
-              .boolean("even_2cycles", t.even_2cycles)
-              .num("odd_2cycle_quads", t.odd_cycle_quads)
-              .num("z2_cycle_rank", t.cycle_rank)
-              .boolean("topology_ok", topo_ok)
-              .raw("ball", ball == BallAnswer::Ball      ? "true"
-                           : ball == BallAnswer::NotBall ? "false"
-                                                         : "null");
-      }
-      std::cout << j.dump() << "\n";
-    } else if (!read_error.empty()) {
-      std::cerr << "hexcp check: " << read_error << "\n";
-    } else if (ok) {
-      std::cout << s << ": valid: " << r.hexes << (r.hexes == 1 ? " hexahedron, " : " hexahedra, ")
-                << r.interior_vertices
-                << (r.interior_vertices == 1 ? " interior vertex" : " interior vertices")
-                << ", Euler characteristic " << r.euler
-                << (r.mirrored ? " (mirrored: every hexahedron is inverted)" : "") << "\n";
-      if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
-    } else {
-      std::cout << s << ": INVALID (" << r.failures.size() << " failure"
-                << (r.failures.size() == 1 ? "" : "s") << ")\n";
-      for (auto& f : r.failures) std::cout << "  " << s << ": " << f << "\n";
-      if (topology) std::cout << "  " << s << ": topology: " << topology_line() << "\n";
-    }
+    const CheckedSolution c = check_solution(b, s, topology);
+    bad += c.bad;
+    unreadable += !c.read_error.empty();
+    if (json) print_check_json(s, c, topology);
+    else print_check_text(s, c, topology, b.bounds_balls());
   }
   return unreadable ? exit_usage : bad ? 1 : 0;
 }
@@ -312,7 +356,9 @@ int cmd_convert(const std::vector<std::string>& args) {
   int status;
   if (!parse("convert", "IN OUT", args, desc, pos, vm, &status)) return status;
   try {
-    write_mesh(out, read_mesh(in));
+    const MeshData m = read_mesh(in);
+    check_output_file(out);
+    write_mesh(out, m);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "hexcp convert: " << e.what() << "\n";

@@ -28,16 +28,17 @@ std::string job_file(const std::string& dir) { return (fs::path(dir) / "job").st
 }  // namespace
 
 bool is_run_option(const std::string& name) {
-  static const std::set<std::string> run = {"threads",  "parallel",      "time-limit",
-                                            "progress", "copy-distance", "adaptive-distance",
-                                            "json",     "quiet",         "mpi",
-                                            "work-dir", "resume",        "help"};
+  static const std::set<std::string> run = {
+      "threads", "parallel", "time-limit", "progress", "copy-distance", "adaptive-distance",
+      "json",    "quiet",    "mpi",        "work-dir", "resume",        "overwrite",
+      "help"};
   return run.count(name) > 0;
 }
 
 bool has_job(const std::string& dir) { return fs::exists(job_file(dir)); }
 
-Job create_job(const std::string& dir, const po::parsed_options& parsed, const std::string& boundary) {
+Job create_job(const std::string& dir, const po::parsed_options& parsed, const std::string& boundary,
+               const std::vector<std::string>& extra) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
@@ -57,6 +58,7 @@ Job create_job(const std::string& dir, const po::parsed_options& parsed, const s
     for (const std::string& v : o.value)
       args.push_back(o.string_key == "output" ? fs::absolute(v).string() : v);
   }
+  args.insert(args.end(), extra.begin(), extra.end());
   std::ostringstream body;
   body << "hexcp-job 1 " << HEXCP_VERSION << "\n";
   for (const std::string& a : args) {

@@ -1,4 +1,5 @@
 // hexcp — the command: `hexcp CMD ...`.
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -23,6 +24,27 @@ const char* usage =
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
 
+/// The command `cmd` with `args`; every error it lets through (an exception
+/// of the standard library, the system refusing a thread) ends it with a
+/// message and status 2, never with an abort.
+int run_command(const std::string& cmd, const std::vector<std::string>& args) {
+  try {
+    if (cmd == "info") return hexcp::app::cmd_info(args);
+    if (cmd == "check") return hexcp::app::cmd_check(args);
+    if (cmd == "convert") return hexcp::app::cmd_convert(args);
+    if (cmd == "search") return hexcp::app::cmd_search(args);
+    if (cmd == "bound") return hexcp::app::cmd_bound(args);
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp " << cmd << ": " << e.what() << "\n";
+    return hexcp::app::exit_usage;
+  } catch (...) {
+    std::cerr << "hexcp " << cmd << ": an unexpected error\n";
+    return hexcp::app::exit_usage;
+  }
+  std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
+  return hexcp::app::exit_usage;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,11 +60,5 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  if (cmd == "info") return hexcp::app::cmd_info(args);
-  if (cmd == "check") return hexcp::app::cmd_check(args);
-  if (cmd == "convert") return hexcp::app::cmd_convert(args);
-  if (cmd == "search") return hexcp::app::cmd_search(args);
-  if (cmd == "bound") return hexcp::app::cmd_bound(args);
-  std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
-  return hexcp::app::exit_usage;
+  return run_command(cmd, args);
 }

@@ -1,4 +1,6 @@
-// hexcp — the command: search.
+// hexcp — the command: search. In steps: read the arguments (a resumed
+// job's, then the run's), check them, load the boundary, prepare the work
+// directory (its lock and job) and the output directory, run, report.
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -12,10 +14,13 @@
 #include "mesh/error.hpp"
 #include "mesh/io.hpp"
 #include "mesh/placement.hpp"
+#include "search/work_dir.hpp"
 
 namespace hexcp::app {
 
 namespace {
+
+constexpr int go_on = -1;  ///< a step's "no exit yet"
 
 std::string solution_name(std::uint64_t i) {
   std::ostringstream s;
@@ -23,35 +28,49 @@ std::string solution_name(std::uint64_t i) {
   return s.str();
 }
 
-/// The rank of this process in an MPI job, from the launcher's
-/// environment (Open MPI, MPICH); 0 outside MPI.
-int launcher_rank() {
-  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+/// A number from the MPI launcher's environment (Open MPI, MPICH), or
+/// `fallback` outside MPI.
+int launcher_value(std::initializer_list<const char*> names, int fallback) {
+  for (const char* v : names)
     if (const char* r = std::getenv(v)) return std::atoi(r);
-  return 0;
+  return fallback;
 }
 
-/// `--resume DIR [run options]`: the job's arguments from DIR/job, then
-/// the run options given now, then --work-dir DIR, and the job's
-/// fingerprint. False (with a message) if the arguments do not fit.
-bool resume_args(const std::vector<std::string>& args, std::vector<std::string>* out,
-                 std::string* fingerprint) {
-  std::string dir;
-  std::vector<std::string> rest;
+/// The rank of this process in an MPI job; 0 outside MPI.
+int launcher_rank() { return launcher_value({"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}, 0); }
+/// The number of processes of an MPI job; 1 outside MPI.
+int launcher_size() { return launcher_value({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}, 1); }
+
+/// Whether the arguments resume a job.
+bool resumes(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--resume" || a.rfind("--resume=", 0) == 0) return true;
+  return false;
+}
+
+/// Splits `--resume DIR [run options]` into DIR and the run options; false
+/// (with a message) if DIR is missing.
+bool split_resume(const std::vector<std::string>& args, std::string* dir,
+                  std::vector<std::string>* rest) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--resume") {
       if (i + 1 == args.size()) {
         std::cerr << "hexcp search: --resume wants a work directory\n";
         return false;
       }
-      dir = args[++i];
+      *dir = args[++i];
     } else if (args[i].rfind("--resume=", 0) == 0) {
-      dir = args[i].substr(9);
+      *dir = args[i].substr(9);
     } else {
-      rest.push_back(args[i]);
+      rest->push_back(args[i]);
     }
   }
-  // Only the options of a run may be given again.
+  return true;
+}
+
+/// Only the options of a run may be given with --resume; false (with a
+/// message) if another is.
+bool only_run_options(const std::vector<std::string>& rest, const std::string& dir) {
   po::options_description run("run options");
   add_engine_options(run);
   run.add_options()("json", "")("quiet,q", "")("mpi", "")("help,h", "");
@@ -64,11 +83,21 @@ bool resume_args(const std::vector<std::string>& args, std::vector<std::string>*
         return false;
       }
   } catch (const po::error& e) {
-    std::cerr << "hexcp search --resume: " << e.what()
-              << " (the job's own options are kept in " << dir
-              << "/job; only the options of a run may be given)\n";
+    std::cerr << "hexcp search --resume: " << e.what() << " (the job's own options are kept in "
+              << dir << "/job; only the options of a run may be given)\n";
     return false;
   }
+  return true;
+}
+
+/// `--resume DIR [run options]`: the job's arguments from DIR/job, then
+/// the run options given now, then --work-dir DIR, and the job's
+/// fingerprint. False (with a message) if the arguments do not fit.
+bool resume_args(const std::vector<std::string>& args, std::vector<std::string>* out,
+                 std::string* fingerprint) {
+  std::string dir;
+  std::vector<std::string> rest;
+  if (!split_resume(args, &dir, &rest) || !only_run_options(rest, dir)) return false;
   try {
     Job job = read_job(dir);
     *out = job.args;
@@ -83,204 +112,295 @@ bool resume_args(const std::vector<std::string>& args, std::vector<std::string>*
   return true;
 }
 
-}  // namespace
+class SearchCommand {
+ public:
+  int run(const std::vector<std::string>& given);
 
-int cmd_search(const std::vector<std::string>& given) {
-  std::vector<std::string> args = given;
-  bool resuming = false;
-  for (const std::string& a : given)
-    if (a == "--resume" || a.rfind("--resume=", 0) == 0) resuming = true;
-  std::string resumed_fingerprint;
-  if (resuming && !resume_args(given, &args, &resumed_fingerprint)) return exit_usage;
-  po::options_description desc("options");
-  std::string file, out_dir;
-  int max_hexes = -1, max_interior = -1;
-  long long limit = 0;
-  desc.add_options()("boundary", po::value(&file)->required(), "the quad surface")(
-      "max-hexes,H", po::value(&max_hexes)->required(), "at most this many hexahedra")(
-      "max-interior-vertices,V", po::value(&max_interior)->required(),
+ private:
+  int parse(const std::vector<std::string>& given);
+  int validate();
+  int load_problem();
+  int lock_work_dir();
+  int create_or_resume_job();
+  SolutionCallback solution_writer();
+  int search();
+  void report_text(const SearchStats& st);
+  void report_json(const SearchStats& st) const;
+
+  std::vector<std::string> args_;  ///< after --resume: the job's, then this run's
+  bool resuming_ = false;
+  std::string resumed_fingerprint_;
+  po::options_description desc_{"options"};
+  po::positional_options_description pos_;
+  po::variables_map vm_;
+  std::string file_, out_dir_, work_dir_;
+  int max_hexes_ = -1, max_interior_ = -1;
+  long long limit_ = 0;
+  bool json_ = false, quiet_ = false, mpi_ = false, worker_ = false, vtk_ = false;
+  ModelOptions mo_;
+  SearchOptions so_;
+  std::unique_ptr<Problem> pb_;
+  std::shared_ptr<WorkDirLock> lock_;
+  std::string write_error_;
+  std::ostringstream discard_;
+  std::ostream* human_ = &std::cout;
+};
+
+int SearchCommand::run(const std::vector<std::string>& given) {
+  if (int s = parse(given); s != go_on) return s;
+  if (int s = validate(); s != go_on) return s;
+  if (int s = load_problem(); s != go_on) return s;
+  if (int s = lock_work_dir(); s != go_on) return s;
+  if (!worker_)
+    if (int s = prepare_output_dir(out_dir_, "solution-", vm_.count("overwrite") > 0, resuming_,
+                                   "search");
+        s != go_on)
+      return s;
+  if (int s = create_or_resume_job(); s != go_on) return s;
+  return search();
+}
+
+int SearchCommand::parse(const std::vector<std::string>& given) {
+  args_ = given;
+  resuming_ = resumes(given);
+  if (resuming_ && !resume_args(given, &args_, &resumed_fingerprint_)) return exit_usage;
+  desc_.add_options()("boundary", po::value(&file_)->required(), "the quad surface")(
+      "max-hexes,H", po::value(&max_hexes_)->required(), "at most this many hexahedra")(
+      "max-interior-vertices,V", po::value(&max_interior_)->required(),
       "at most this many interior vertices")(
-      "limit,n", po::value(&limit)->default_value(0), "stop after N solutions (0 = all)")(
-      "output,o", po::value(&out_dir), "write DIR/solution-000001.mesh, ...")(
+      "limit,n", po::value(&limit_)->default_value(0), "stop after N solutions (0 = all)")(
+      "output,o", po::value(&out_dir_), "write DIR/solution-000001.mesh, ...")(
+      "overwrite", "with -o: remove the solution-* files already in DIR first (without it, such "
+                   "a DIR is refused)")(
       "vtk", "also write each solution as .vtk")(
       "json", "last stdout line: one JSON object with the statistics")(
       "quiet,q", "no progress and no per-solution lines")(
-      "work-dir", po::value<std::string>(),
+      "work-dir", po::value(&work_dir_),
       "resumable: split into subproblems and record each finished one in DIR (thesis 4.1.3)")(
       "resume", po::value<std::string>(),
       "DIR: finish the job in DIR (hexcp search --resume DIR [run options])")(
       "mpi", "the subproblems over MPI ranks: mpirun -np N hexcp search --mpi ... (rank 0 is the "
              "master)");
-  add_engine_options(desc);
-  add_rule_options(desc);
-  po::positional_options_description pos;
-  pos.add("boundary", 1);
-  po::variables_map vm;
-  int status;
-  if (!parse("search", "BOUNDARY --max-hexes H --max-interior-vertices V [options]", args, desc,
-             pos, vm, &status))
+  add_engine_options(desc_);
+  add_rule_options(desc_);
+  pos_.add("boundary", 1);
+  int status = 0;
+  if (!app::parse("search", "BOUNDARY --max-hexes H --max-interior-vertices V [options]", args_,
+                  desc_, pos_, vm_, &status))
     return status;
-  const bool mpi = vm.count("mpi") > 0;
-  const bool worker = mpi && launcher_rank() != 0;  // an MPI worker reports nothing
-  const bool json = vm.count("json") > 0, quiet = vm.count("quiet") > 0 || worker;
-  std::ostringstream discard;
-  std::ostream& human = worker ? discard : json ? std::cerr : std::cout;
-  const std::string work_dir = vm.count("work-dir") ? vm["work-dir"].as<std::string>() : "";
-  ModelOptions mo;
-  SearchOptions so;
-  if (!read_rule_options(vm, "search", &mo) || !read_engine_options(vm, "search", &so))
-    return exit_usage;
-  if (limit < 0) {
-    std::cerr << "hexcp search: --limit must not be negative\n";
-    return exit_usage;
-  }
-  so.limit = static_cast<std::uint64_t>(limit);
-  if (quiet) so.progress_every_s = 0;
-  so.mpi = mpi;
-  so.work_dir = work_dir;
-  if ((mpi || !work_dir.empty()) && limit > 0) {
-    std::cerr << "hexcp search: --limit cannot be used with --work-dir or --mpi (a journal records "
-                 "whole subproblems)\n";
-    return exit_usage;
-  }
-  if ((mpi || !work_dir.empty()) && so.parallel == ParallelMode::GecodeStealing) {
-    std::cerr << "hexcp search: --parallel gecode cannot be used with --work-dir or --mpi\n";
-    return exit_usage;
-  }
-  if (mpi && !mpi_available()) {
-    std::cerr << "hexcp search: --mpi: this hexcp was built without MPI (install libboost-mpi-dev "
-                 "and openmpi-bin, then rebuild)\n";
-    return exit_usage;
-  }
+  return go_on;
+}
 
-  std::unique_ptr<Problem> pb;
+int SearchCommand::validate() {
+  mpi_ = vm_.count("mpi") > 0;
+  worker_ = mpi_ && launcher_rank() != 0;  // an MPI worker reports nothing
+  json_ = vm_.count("json") > 0;
+  quiet_ = vm_.count("quiet") > 0 || worker_;
+  vtk_ = vm_.count("vtk") > 0;
+  human_ = worker_ ? &discard_ : json_ ? &std::cerr : &std::cout;
+  auto bad = [](const char* why) {
+    std::cerr << "hexcp search: " << why << "\n";
+    return exit_usage;
+  };
+  if (!read_rule_options(vm_, "search", &mo_) || !read_engine_options(vm_, "search", &so_))
+    return exit_usage;
+  if (limit_ < 0) return bad("--limit must not be negative");
+  so_.limit = static_cast<std::uint64_t>(limit_);
+  if (quiet_) so_.progress_every_s = 0;
+  so_.mpi = mpi_;
+  so_.work_dir = work_dir_;
+  if ((mpi_ || !work_dir_.empty()) && limit_ > 0)
+    return bad("--limit cannot be used with --work-dir or --mpi (a journal records whole "
+               "subproblems)");
+  if ((mpi_ || !work_dir_.empty()) && so_.parallel == ParallelMode::GecodeStealing)
+    return bad("--parallel gecode cannot be used with --work-dir or --mpi");
+  if (mpi_ && !mpi_available())
+    return bad("--mpi: this hexcp was built without MPI (install libboost-mpi-dev and "
+               "openmpi-bin, then rebuild)");
+  return go_on;
+}
+
+int SearchCommand::load_problem() {
   try {
-    QuadMesh b = QuadMesh::from_data(read_mesh(file));
-    pb = std::make_unique<Problem>(std::move(b), Limits{max_hexes, max_interior});
-    (void)resolve_rules(*pb, mo);
+    QuadMesh b = QuadMesh::from_data(read_mesh(file_));
+    pb_ = std::make_unique<Problem>(std::move(b), Limits{max_hexes_, max_interior_});
+    (void)resolve_rules(*pb_, mo_);
   } catch (const InputError& e) {
     std::cerr << "hexcp search: " << e.what() << "\n";
     return exit_usage;
   }
-  if (!check_user_constraints(*pb, mo, "search")) return exit_usage;
-  if (!worker) {
-    warn_unsound_rules(*pb, mo, "search");
-    for (auto& o : pb->obstructions())
-      std::cerr << "hexcp search: " << file << ": no mesh exists: " << o << "\n";
-    if (!make_output_dir(out_dir, "search")) return 1;
+  if (!check_user_constraints(*pb_, mo_, "search")) return exit_usage;
+  if (!worker_) {
+    warn_unsound_rules(*pb_, mo_, "search");
+    for (auto& o : pb_->obstructions())
+      std::cerr << "hexcp search: " << file_ << ": no mesh exists: " << o << "\n";
   }
-  if (!work_dir.empty()) {
-    try {
-      if (!resuming && !worker && has_job(work_dir)) {
-        std::cerr << "hexcp search: " << work_dir << " holds a job already: hexcp search --resume "
-                  << work_dir << " finishes it (or give another directory)\n";
-        return exit_usage;
-      }
-      if (!resuming && !worker) {
-        const po::parsed_options parsed =
-            po::command_line_parser(args).options(desc).positional(pos).run();
-        so.fingerprint = create_job(work_dir, parsed, file).fingerprint;
-      } else {
-        so.fingerprint = resumed_fingerprint;
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "hexcp search: " << e.what() << "\n";
-      return 1;
-    }
-  }
+  return go_on;
+}
 
-  std::string write_error;
-  const bool vtk = vm.count("vtk") > 0;
-  auto on_solution = [&](std::uint64_t i, const std::vector<Hex>& hexes, int interior) {
-    if (out_dir.empty()) return true;
+/// The work directory belongs to this run from here on (search/work_dir.hpp);
+/// a new job must not find another one there.
+int SearchCommand::lock_work_dir() {
+  if (work_dir_.empty() || worker_) return go_on;
+  try {
+    check_output_dir(work_dir_);
+    std::error_code ec;
+    std::filesystem::create_directories(work_dir_, ec);
+    if (ec) throw std::runtime_error(work_dir_ + ": cannot create directory: " + ec.message());
+    lock_ = WorkDirLock::acquire(work_dir_);
+  } catch (const InputError& e) {
+    std::cerr << "hexcp search: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp search: " << e.what() << "\n";
+    return 1;
+  }
+  if (!resuming_ && has_job(work_dir_)) {
+    std::cerr << "hexcp search: " << work_dir_ << " holds a job already: hexcp search --resume "
+              << work_dir_ << " finishes it (or give another directory)\n";
+    return exit_usage;
+  }
+  return go_on;
+}
+
+/// A new job is written to the work directory, with the size of its plan
+/// (so that the plan does not depend on the threads of a later run); a
+/// resumed one brings its fingerprint.
+int SearchCommand::create_or_resume_job() {
+  if (work_dir_.empty()) return go_on;
+  if (resuming_ || worker_) {
+    so_.fingerprint = resumed_fingerprint_;
+    return go_on;
+  }
+  std::vector<std::string> extra;
+  if (so_.subproblems == 0) {
+    const unsigned workers = mpi_ ? static_cast<unsigned>(std::max(1, launcher_size() - 1))
+                                  : resolved_threads(so_);
+    so_.subproblems = split_target(so_, workers);
+    extra = {"--subproblems", std::to_string(so_.subproblems)};
+  }
+  try {
+    const po::parsed_options parsed =
+        po::command_line_parser(args_).options(desc_).positional(pos_).run();
+    so_.fingerprint = create_job(work_dir_, parsed, file_, extra).fingerprint;
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp search: " << e.what() << "\n";
+    return 1;
+  }
+  return go_on;
+}
+
+/// Writes each solution to DIR/solution-NNNNNN.mesh (and .vtk) as it is found.
+SolutionCallback SearchCommand::solution_writer() {
+  return [this](std::uint64_t i, const std::vector<Hex>& hexes, int interior) {
+    if (out_dir_.empty()) return true;
     try {
-      MeshData m = solution_mesh(pb->boundary().points(), pb->boundary().quads(), hexes,
-                                 pb->nb() + interior);
-      auto path = std::filesystem::path(out_dir) / solution_name(i);
+      MeshData m = solution_mesh(pb_->boundary().points(), pb_->boundary().quads(), hexes,
+                                 pb_->nb() + interior);
+      auto path = std::filesystem::path(out_dir_) / solution_name(i);
       write_mesh(path.string(), m);
-      if (vtk) write_mesh(std::filesystem::path(path).replace_extension(".vtk").string(), m);
-      if (!quiet && !json)
+      if (vtk_) write_mesh(std::filesystem::path(path).replace_extension(".vtk").string(), m);
+      if (!quiet_ && !json_)
         std::cerr << "solution " << i << ": " << plural(hexes.size(), "hexahedron", "hexahedra")
                   << ", " << plural(interior, "interior vertex", "interior vertices") << " -> "
                   << path.string() << "\n";
     } catch (const std::exception& e) {
-      write_error = e.what();
+      write_error_ = e.what();
       return false;
     }
     return true;
   };
+}
 
+int SearchCommand::search() {
   SearchStats st;
   try {
     InterruptGuard guard;
-    st = run_search(*pb, mo, so, on_solution, print_progress);
+    st = run_search(*pb_, mo_, so_, solution_writer(), print_progress);
+  } catch (const InputError& e) {  // a work directory in use, a journal not of its plan
+    std::cerr << "hexcp search: " << e.what() << "\n";
+    return exit_usage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hexcp search: " << e.what() << "\n";
+    return exit_usage;
   } catch (const std::exception& e) {
     std::cerr << "hexcp search: " << e.what() << "\n";
     return 1;
   }
   if (st.mpi_worker) return InterruptGuard::status();
   for (const std::string& w : st.warnings) std::cerr << "hexcp search: " << w << "\n";
+  if (!write_error_.empty()) std::cerr << "hexcp search: " << write_error_ << "\n";
+  report_text(st);
+  if (json_) report_json(st);
+  if (st.interrupted) return InterruptGuard::status();
+  return write_error_.empty() ? 0 : 1;
+}
 
-  if (!write_error.empty()) std::cerr << "hexcp search: " << write_error << "\n";
+void SearchCommand::report_text(const SearchStats& st) {
+  std::ostream& human = *human_;
   human << (st.complete ? "complete" : st.interrupted ? "INTERRUPTED" : "stopped") << ": "
         << plural(st.solutions, "mesh", "meshes") << " with at most "
-        << plural(max_hexes, "hexahedron", "hexahedra") << " and "
-        << plural(max_interior, "interior vertex", "interior vertices")
+        << plural(max_hexes_, "hexahedron", "hexahedra") << " and "
+        << plural(max_interior_, "interior vertex", "interior vertices")
         << (st.complete ? "" : " found so far (the search is not complete)") << "\n"
         << "  nodes " << st.nodes << ", failures " << st.failures << ", max depth "
         << st.max_depth << ", " << std::fixed << std::setprecision(3) << st.time_s << " s, "
         << (st.engine == "processes" || st.engine == "mpi"
                 ? plural(st.threads, "worker process", "worker processes")
                 : plural(st.threads, "thread", "threads"))
-        << ", " << st.slots
-        << " slots\n";
+        << ", " << st.slots << " slots\n";
   human.unsetf(std::ios::floatfield);
-  if (st.subproblems > 0 || !work_dir.empty() || mpi) {
-    if (work_dir.empty() && !mpi)
+  if (st.subproblems > 0 || !work_dir_.empty() || mpi_) {
+    if (work_dir_.empty() && !mpi_)
       human << "  subproblems: " << st.subproblems << " (split search)";
     else
       human << "  subproblems: " << st.subproblems_done << " of " << st.subproblems << " done";
     if (st.subproblems_resumed) human << " (" << st.subproblems_resumed << " in earlier runs)";
     if (st.ranks) human << ", " << st.ranks << " MPI processes";
     human << "\n";
-    if (!st.complete && !work_dir.empty())
-      human << "  hexcp search --resume " << work_dir << " finishes the search\n";
+    if (!st.complete && !work_dir_.empty())
+      human << "  hexcp search --resume " << work_dir_ << " finishes the search\n";
   }
   if (st.min_hexes_found >= 0)
     human << "  smallest found: " << plural(st.min_hexes_found, "hexahedron", "hexahedra") << ", "
           << plural(st.min_interior_vertices_found, "interior vertex", "interior vertices") << "\n";
-  if (json) {
-    Json j;
-    j.unum("solutions", st.solutions)
-        .boolean("complete", st.complete)
-        .unum("nodes", st.nodes)
-        .unum("failures", st.failures)
-        .unum("max_depth", st.max_depth)
-        .real("time_s", st.time_s)
-        .num("threads", st.threads)
-        .str("engine", st.engine)
-        .num("max_hexes", max_hexes)
-        .num("max_interior_vertices", max_interior)
-        .num_or_null("min_hexes_found", st.min_hexes_found)
-        .num_or_null("min_interior_vertices_found", st.min_interior_vertices_found)
-        .num("slots", st.slots)
-        .str("front", st.rules.front)
-        .str("vertex_order", st.rules.vertex_order)
-        .str("value_order", st.rules.value_order)
-        .strs("rules", st.rules.names())
-        .unum("subproblems", st.subproblems)
-        .unum("subproblems_done", st.subproblems_done)
-        .unum("subproblems_resumed", st.subproblems_resumed)
-        .boolean("plan_resumed", st.plan_resumed)
-        .num("mpi_ranks", st.ranks)
-        .str("work_dir", work_dir)
-        .strs("warnings", st.warnings)
-        .boolean("interrupted", st.interrupted);
-    std::cout << j.dump() << std::endl;
-  }
-  if (st.interrupted) return InterruptGuard::status();
-  if (!write_error.empty()) return 1;
-  return 0;
+}
+
+void SearchCommand::report_json(const SearchStats& st) const {
+  Json j;
+  j.unum("solutions", st.solutions)
+      .boolean("complete", st.complete)
+      .unum("nodes", st.nodes)
+      .unum("failures", st.failures)
+      .unum("max_depth", st.max_depth)
+      .real("time_s", st.time_s)
+      .num("threads", st.threads)
+      .str("engine", st.engine)
+      .num("max_hexes", max_hexes_)
+      .num("max_interior_vertices", max_interior_)
+      .num_or_null("min_hexes_found", st.min_hexes_found)
+      .num_or_null("min_interior_vertices_found", st.min_interior_vertices_found)
+      .num("slots", st.slots)
+      .str("front", st.rules.front)
+      .str("vertex_order", st.rules.vertex_order)
+      .str("value_order", st.rules.value_order)
+      .strs("rules", st.rules.names())
+      .unum("subproblems", st.subproblems)
+      .unum("subproblems_done", st.subproblems_done)
+      .unum("subproblems_resumed", st.subproblems_resumed)
+      .boolean("plan_resumed", st.plan_resumed)
+      .num("mpi_ranks", st.ranks)
+      .str("work_dir", work_dir_)
+      .strs("warnings", st.warnings)
+      .boolean("interrupted", st.interrupted);
+  std::cout << j.dump() << std::endl;
+}
+
+}  // namespace
+
+int cmd_search(const std::vector<std::string>& given) {
+  SearchCommand command;
+  return command.run(given);
 }
 
 }  // namespace hexcp::app

@@ -1,11 +1,17 @@
 // hexcp — the command: options shared by `search` and `bound`.
 #include "app/search_options.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 #include <tuple>
+
+#include "app/commands.hpp"
+#include "mesh/error.hpp"
+#include "mesh/io.hpp"
 
 namespace hexcp::app {
 
@@ -79,21 +85,28 @@ void add_rule_options(po::options_description& desc) {
 }
 
 void add_engine_options(po::options_description& desc) {
-  desc.add_options()("threads,t", po::value<int>()->default_value(1),
-                     "search threads; 0 = all cores")(
+  desc.add_options()("threads,t", po::value<long long>()->default_value(1),
+                     ("search threads; 0 = all cores; at most 64 per core (" +
+                      std::to_string(max_threads()) + " here)")
+                         .c_str())(
       "parallel", po::value<std::string>()->default_value("processes"),
       "with several threads: processes (split breadth-first into subproblems, each solved by a "
       "sequential DFS in one of T worker processes; thesis 4.1.3), threads (the same on T "
       "threads of this process: slower, Gecode's memory locks are process-wide; also used with "
-      "--limit), or gecode (Gecode's work-stealing parallel DFS, which has been seen to lose "
-      "solutions on this model: not for proofs)")(
-      "split", po::value<unsigned>()->default_value(64), "split: at least K subproblems per thread")(
+      "--limit), or gecode (Gecode's work-stealing parallel DFS, with the termination race of "
+      "Gecode 6.2 fixed: docs/gecode-par-dfs-race.md)")(
+      "split", po::value<long long>()->default_value(64),
+      "split: at least K subproblems per thread (1..10000)")(
+      "subproblems", po::value<long long>(),
+      "split: at least N subproblems in all, whatever the threads (1..1000000; default K per "
+      "thread; a --work-dir job keeps the number of its first run, so that its plan does not "
+      "depend on the threads)")(
       "time-limit", po::value<double>()->default_value(0), "stop after S seconds (0 = none)")(
       "progress", po::value<double>()->default_value(5),
       "progress on stderr every S seconds (0 = never)")(
-      "copy-distance", po::value<unsigned>()->default_value(8), "Gecode's recomputation c_d")(
-      "adaptive-distance", po::value<unsigned>()->default_value(2),
-      "Gecode's adaptive recomputation a_d");
+      "copy-distance", po::value<long long>()->default_value(8), "Gecode's recomputation c_d (0..65536)")(
+      "adaptive-distance", po::value<long long>()->default_value(2),
+      "Gecode's adaptive recomputation a_d (0..65536)");
 }
 
 bool read_rule_options(const po::variables_map& vm, const std::string& cmd, ModelOptions* mo) {
@@ -141,25 +154,32 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
 }
 
 bool read_engine_options(const po::variables_map& vm, const std::string& cmd, SearchOptions* so) {
-  auto bad = [&](const std::string& m) {
-    std::cerr << "hexcp " << cmd << ": " << m << "\n";
+  long long threads = 0, split = 0, subproblems = 0, cd = 0, ad = 0;
+  const std::string cores = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  if (!integer_in_range(vm, "threads", 0, max_threads(), cmd, &threads,
+                        "0: all cores; at most 64 per core, and this machine has " + cores) ||
+      !integer_in_range(vm, "split", 1, 10000, cmd, &split) ||
+      (vm.count("subproblems") &&
+       !integer_in_range(vm, "subproblems", 1, 1000000, cmd, &subproblems)) ||
+      !integer_in_range(vm, "copy-distance", 0, 65536, cmd, &cd) ||
+      !integer_in_range(vm, "adaptive-distance", 0, 65536, cmd, &ad) ||
+      !seconds_option(vm, "time-limit", cmd, &so->time_limit_s) ||
+      !seconds_option(vm, "progress", cmd, &so->progress_every_s))
     return false;
-  };
-  const int threads = vm["threads"].as<int>();
-  const double time_limit = vm["time-limit"].as<double>(), progress = vm["progress"].as<double>();
-  if (threads < 0 || time_limit < 0 || progress < 0)
-    return bad("--threads, --time-limit and --progress must not be negative");
   so->threads = static_cast<unsigned>(threads);
+  so->split = static_cast<unsigned>(split);
+  so->subproblems = static_cast<std::uint64_t>(subproblems);
+  so->copy_distance = static_cast<unsigned>(cd);
+  so->adaptive_distance = static_cast<unsigned>(ad);
+  if (vm.count("quiet")) so->progress_every_s = 0;
   const std::string parallel = vm["parallel"].as<std::string>();
   if (parallel == "processes") so->parallel = ParallelMode::Processes;
   else if (parallel == "threads" || parallel == "split") so->parallel = ParallelMode::Split;
   else if (parallel == "gecode") so->parallel = ParallelMode::GecodeStealing;
-  else return bad("--parallel must be processes, threads or gecode");
-  so->split = vm["split"].as<unsigned>();
-  so->time_limit_s = time_limit;
-  so->progress_every_s = vm.count("quiet") ? 0 : progress;
-  so->copy_distance = vm["copy-distance"].as<unsigned>();
-  so->adaptive_distance = vm["adaptive-distance"].as<unsigned>();
+  else {
+    std::cerr << "hexcp " << cmd << ": --parallel must be processes, threads or gecode\n";
+    return false;
+  }
   so->interrupt = InterruptGuard::flag();
   return true;
 }
@@ -189,14 +209,57 @@ void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::st
       }
 }
 
-bool make_output_dir(const std::string& dir, const std::string& cmd) {
-  if (dir.empty()) return true;
+namespace {
+
+/// The files in `dir` whose names start with `prefix`, sorted.
+std::vector<std::filesystem::path> files_named(const std::string& dir, const std::string& prefix) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace
+
+int prepare_output_dir(const std::string& dir, const std::string& prefix, bool overwrite, bool own,
+                       const std::string& cmd) {
+  if (dir.empty()) return -1;
+  const std::string me = "hexcp " + cmd + ": ";
+  try {
+    check_output_dir(dir);
+  } catch (const InputError& e) {
+    std::cerr << me << e.what() << "\n";
+    return exit_usage;
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec)
-    std::cerr << "hexcp " << cmd << ": " << dir << ": cannot create directory: " << ec.message()
-              << "\n";
-  return !ec;
+  if (ec) {
+    std::cerr << me << dir << ": cannot create directory: " << ec.message() << "\n";
+    return 1;
+  }
+  std::vector<std::string> notes;
+  remove_stale_temporaries(dir, prefix, &notes);
+  for (const std::string& n : notes) std::cerr << me << n << "\n";
+  const std::vector<std::filesystem::path> old = own ? std::vector<std::filesystem::path>{}
+                                                     : files_named(dir, prefix);
+  if (!old.empty() && !overwrite) {
+    std::cerr << me << dir << ": already holds " << old.size() << " " << prefix << "* file"
+              << (old.size() == 1 ? "" : "s") << " (" << old.front().filename().string()
+              << (old.size() > 1 ? ", ..." : "") << ") that this run's would be mixed with: give "
+              << "another directory, or --overwrite to remove them first\n";
+    return exit_usage;
+  }
+  for (const auto& f : old)
+    if (std::filesystem::remove(f, ec); ec) {
+      std::cerr << me << f.string() << ": cannot remove: " << ec.message() << "\n";
+      return 1;
+    }
+  if (!old.empty())
+    std::cerr << me << dir << ": --overwrite: removed " << old.size() << " " << prefix
+              << "* file" << (old.size() == 1 ? "" : "s") << " of an earlier run\n";
+  return -1;
 }
 
 void print_progress(const Progress& p) {

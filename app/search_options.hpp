@@ -14,12 +14,12 @@ namespace hexcp::app {
 /// --front, --vertex-order, --value-order, --precedence, and the switches
 /// of the optional rules.
 void add_rule_options(po::options_description& desc);
-/// --threads, --parallel, --split, --time-limit, --progress, --copy-distance,
-/// --adaptive-distance.
+/// --threads, --parallel, --split, --subproblems, --time-limit, --progress,
+/// --copy-distance, --adaptive-distance.
 void add_engine_options(po::options_description& desc);
 
-/// Reads the options added above; on a bad value prints "hexcp CMD: ..."
-/// and returns false.
+/// Reads the options added above; on a bad value (out of range, negative,
+/// a time that is not finite) prints "hexcp CMD: ..." and returns false.
 bool read_rule_options(const po::variables_map& vm, const std::string& cmd, ModelOptions* mo);
 bool read_engine_options(const po::variables_map& vm, const std::string& cmd, SearchOptions* so);
 
@@ -41,9 +41,15 @@ class InterruptGuard {
   static int status();
 };
 
-/// Creates `dir` (and its parents) unless it is empty; prints
-/// "hexcp CMD: ..." and returns false if that fails.
-bool make_output_dir(const std::string& dir, const std::string& cmd);
+/// Prepares the output directory `dir` (-o) for files named `prefix`...;
+/// nothing to do if `dir` is empty. `dir` must be absent (it is created)
+/// or a directory. Temporary files that a killed run left there are
+/// removed, each said on stderr. Files `prefix`* already there would be
+/// mixed with this run's: they are refused, unless `overwrite` (they are
+/// removed first) or `own` (a resumed job's own files, which it rewrites).
+/// Returns -1 to go on, else the exit status (messages "hexcp CMD: ...").
+int prepare_output_dir(const std::string& dir, const std::string& prefix, bool overwrite, bool own,
+                       const std::string& cmd);
 
 /// The progress line on stderr.
 void print_progress(const Progress& p);

@@ -1,7 +1,10 @@
 // hexcp — mesh core: readers and writers of mesh files.
 #include "mesh/io.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +19,7 @@
 #include <fstream>
 #include <istream>
 #include <iterator>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <string_view>
@@ -71,10 +75,17 @@ Real parse_real(std::string_view s, double& v) {
   return std::isfinite(v) ? Real::Ok : Real::NotFinite;
 }
 
-/// The whole stream as a string (throws InputError on a read failure).
+/// The whole stream as a string, without a UTF-8 byte-order mark at its
+/// start (throws InputError on a read failure).
 std::string slurp(std::istream& in, const std::string& name) {
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text;
+  try {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::ios_base::failure& e) {  // libstdc++ throws on read(2) errors
+    throw InputError(where(name, 0) + "read error: " + e.code().message());
+  }
   if (in.bad()) throw InputError(where(name, 0) + "read error");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   return text;
 }
 
@@ -165,40 +176,48 @@ class MeditReader {
 
   MeshData read() {
     Token t;
-    while (next(t)) {
-      const std::string key = lower(t.text);
-      if (key == "end") break;
-      if (key == "meshversionformatted") {
-        const long long v = integer("a version number", "MeshVersionFormatted");
-        if (v < 1 || v > 4)
-          fail(t.line, "MeshVersionFormatted " + std::to_string(v) + " is not supported");
-      } else if (key == "dimension") {
-        const long long d = integer("a dimension", "Dimension");
-        if (d != 3)
-          fail(t.line,
-               "Dimension " + std::to_string(d) + " is not supported (hexcp needs Dimension 3)");
-      } else if (key == "vertices") {
-        read_vertices(t);
-      } else if (key == "quadrilaterals") {
-        read_elements<4>(t, "Quadrilaterals", "quad", seen_quads_, data_.quads, data_.quad_line);
-      } else if (key == "hexahedra") {
-        read_elements<8>(t, "Hexahedra", "hex", seen_hexes_, data_.hexes, data_.hex_line);
-      } else if (int ints = skipped_arity(key); ints != 0) {
-        skip_section(t, ints);
-      } else if (std::isalpha(static_cast<unsigned char>(t.text[0]))) {
-        fail(t.line, "unsupported section " + quote(t.text));
-      } else {
-        fail(t.line, "expected a section keyword, found " + quote(t.text));
-      }
-    }
+    bool ended = false;
+    while (!ended && next(t)) ended = section(t);
     if (!seen_vertices_) fail(0, "no Vertices section");
     // Elements read before the Vertices section are checked now.
     check_range(data_.quads, data_.quad_line, "quad");
     check_range(data_.hexes, data_.hex_line, "hex");
+    if (!ended)
+      fail(last_line_, "the file ends without End (it may have been cut short: a MEDIT file "
+                       "ends with the keyword End)");
     return std::move(data_);
   }
 
  private:
+  /// Reads the section that starts at keyword `t`; true at End.
+  bool section(const Token& t) {
+    const std::string key = lower(t.text);
+    if (key == "end") return true;
+    if (key == "meshversionformatted") {
+      const long long v = integer("a version number", "MeshVersionFormatted");
+      if (v < 1 || v > 4)
+        fail(t.line, "MeshVersionFormatted " + std::to_string(v) + " is not supported");
+    } else if (key == "dimension") {
+      const long long d = integer("a dimension", "Dimension");
+      if (d != 3)
+        fail(t.line,
+             "Dimension " + std::to_string(d) + " is not supported (hexcp needs Dimension 3)");
+    } else if (key == "vertices") {
+      read_vertices(t);
+    } else if (key == "quadrilaterals") {
+      read_elements<4>(t, "Quadrilaterals", "quad", seen_quads_, data_.quads, data_.quad_line);
+    } else if (key == "hexahedra") {
+      read_elements<8>(t, "Hexahedra", "hex", seen_hexes_, data_.hexes, data_.hex_line);
+    } else if (int ints = skipped_arity(key); ints != 0) {
+      skip_section(t, ints);
+    } else if (std::isalpha(static_cast<unsigned char>(t.text[0]))) {
+      fail(t.line, "unsupported section " + quote(t.text));
+    } else {
+      fail(t.line, "expected a section keyword, found " + quote(t.text));
+    }
+    return false;
+  }
+
   [[noreturn]] void fail(int line, const std::string& msg) const {
     throw InputError(where(name_, line) + msg);
   }
@@ -479,6 +498,7 @@ MeshData read_mesh(const std::string& path) {
   if (f == MeshFormat::Vtk)
     throw InputError(where(path, 0) +
                      "reading .vtk files is not supported (use .mesh, .obj or .off)");
+  check_input_file(path);
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
@@ -537,66 +557,78 @@ MeshData read_obj(std::istream& in, const std::string& name) {
   return d;
 }
 
-MeshData read_off(std::istream& in, const std::string& name) {
-  LineReader lines(slurp(in, name));
-  MeshData d;
-  d.source = name;
+namespace {
+
+/// The .off header, [ST][C][N]OFF optionally followed by the counts, and
+/// the counts 'vertices faces edges'; leaves the reader after them.
+std::array<long long, 2> read_off_header(LineReader& lines, const std::string& name) {
   std::vector<std::string_view> t;
   int line = 0;
   auto fail = [&](int l, const std::string& msg) { throw InputError(where(name, l) + msg); };
-
-  // Header: [ST][C][N]OFF, optionally followed by the counts.
   if (!lines.next(t, line)) fail(0, "empty file (expected an 'OFF' header)");
-  {
-    std::string h = lower(t[0]);
-    if (h.size() < 3 || h.compare(h.size() - 3, 3, "off") != 0)
-      fail(line, "expected an 'OFF' header, found " + quote(t[0]));
-    std::string prefix = h.substr(0, h.size() - 3);
-    if (prefix.rfind("st", 0) == 0) prefix.erase(0, 2);
-    if (!prefix.empty() && prefix[0] == 'c') prefix.erase(0, 1);
-    if (!prefix.empty() && prefix[0] == 'n') prefix.erase(0, 1);
-    if (!prefix.empty()) fail(line, "OFF variant " + quote(t[0]) + " is not supported");
-    t.erase(t.begin());
-  }
+  std::string h = lower(t[0]);
+  if (h.size() < 3 || h.compare(h.size() - 3, 3, "off") != 0)
+    fail(line, "expected an 'OFF' header, found " + quote(t[0]));
+  std::string prefix = h.substr(0, h.size() - 3);
+  if (prefix.rfind("st", 0) == 0) prefix.erase(0, 2);
+  if (!prefix.empty() && prefix[0] == 'c') prefix.erase(0, 1);
+  if (!prefix.empty() && prefix[0] == 'n') prefix.erase(0, 1);
+  if (!prefix.empty()) fail(line, "OFF variant " + quote(t[0]) + " is not supported");
+  t.erase(t.begin());
   if (t.empty() && !lines.next(t, line))
     fail(lines.last_line(), "unexpected end of file: expected the counts");
   if (t.size() < 2) fail(line, "expected the counts 'vertices faces edges'");
-  long long n[2];
+  std::array<long long, 2> n{};
   for (int k = 0; k < 2; ++k) {
     if (!parse_int(t[k], n[k])) fail(line, "expected a count, found " + quote(t[k]));
     if (n[k] < 0) fail(line, "negative count " + std::to_string(n[k]));
     if (n[k] > INT_MAX) fail(line, "count " + std::to_string(n[k]) + " is too large");
   }
-  const long long nv = n[0], nf = n[1];
+  return n;
+}
 
+/// One .off face line: '4 a b c d' over vertices 0..nv-1.
+Quad read_off_face(const std::vector<std::string_view>& t, long long nv, std::size_t index,
+                   const std::string& name, int line) {
+  auto fail = [&](const std::string& msg) { throw InputError(where(name, line) + msg); };
+  long long k;
+  if (!parse_int(t[0], k)) fail("expected a vertex count, found " + quote(t[0]));
+  if (k != 4) fail("face with " + std::to_string(k) + " vertices: hexcp reads quadrilateral surfaces only");
+  if (t.size() < 5) fail("expected 4 vertex indices, found " + std::to_string(t.size() - 1));
+  Quad q{};
+  for (int j = 0; j < 4; ++j) {
+    long long v;
+    if (!parse_int(t[j + 1], v)) fail("expected a vertex index, found " + quote(t[j + 1]));
+    if (v < 0 || v >= nv) fail(range_error("face", index, v, 0, nv - 1));
+    q[j] = static_cast<int>(v);
+  }
+  return q;
+}
+
+}  // namespace
+
+MeshData read_off(std::istream& in, const std::string& name) {
+  LineReader lines(slurp(in, name));
+  MeshData d;
+  d.source = name;
+  const auto [nv, nf] = read_off_header(lines, name);
+  std::vector<std::string_view> t;
+  int line = 0;
+  auto need_line = [&](long long i, long long n, const char* what) {
+    if (!lines.next(t, line))
+      throw InputError(where(name, lines.last_line()) + "unexpected end of file: read " +
+                       std::to_string(i) + " of " + std::to_string(n) + " " + what);
+  };
   d.points.reserve(std::min(nv, 1LL << 20));
   for (long long i = 0; i < nv; ++i) {
-    if (!lines.next(t, line))
-      fail(lines.last_line(), "unexpected end of file: read " + std::to_string(i) + " of " +
-                                  std::to_string(nv) + " vertices");
+    need_line(i, nv, "vertices");
     d.points.push_back(parse_point(t, 0, name, line));  // colours etc. after x y z are ignored
     d.point_line.push_back(line);
   }
   d.quads.reserve(std::min(nf, 1LL << 20));
   for (long long i = 0; i < nf; ++i) {
-    if (!lines.next(t, line))
-      fail(lines.last_line(), "unexpected end of file: read " + std::to_string(i) + " of " +
-                                  std::to_string(nf) + " faces");
-    long long k;
-    if (!parse_int(t[0], k)) fail(line, "expected a vertex count, found " + quote(t[0]));
-    if (k != 4)
-      fail(line,
-           "face with " + std::to_string(k) + " vertices: hexcp reads quadrilateral surfaces only");
-    if (t.size() < 5)
-      fail(line, "expected 4 vertex indices, found " + std::to_string(t.size() - 1));
-    Quad q{};
-    for (int j = 0; j < 4; ++j) {
-      long long v;
-      if (!parse_int(t[j + 1], v)) fail(line, "expected a vertex index, found " + quote(t[j + 1]));
-      if (v < 0 || v >= nv) fail(line, range_error("face", d.quads.size(), v, 0, nv - 1));
-      q[j] = static_cast<int>(v);
-    }
-    d.quads.push_back(q);
+    need_line(i, nf, "faces");
+    d.quads.push_back(read_off_face(t, nv, d.quads.size(), name, line));
     d.quad_line.push_back(line);
   }
   return d;  // anything after the faces is ignored
@@ -705,6 +737,91 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
   }
   ::close(fd);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(errno_text(errno, "rename failed"));
+}
+
+namespace {
+
+/// What `path` is, for a message: "" if it is a regular file.
+std::string not_a_file(const struct stat& st) {
+  if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file (a device, a pipe or a socket)";
+  return "";
+}
+
+/// Whether process `pid` is running (or cannot be told: then it counts as
+/// running, and its files are left alone).
+bool process_running(long pid) {
+  if (pid <= 0 || pid > INT_MAX) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
+}
+
+/// For a write_atomically() temporary "TARGET.tmp.PID.N", the writer's pid; else -1.
+long temporary_writer(const std::string& name) {
+  const auto at = name.rfind(".tmp.");
+  if (at == std::string::npos) return -1;
+  const std::string rest = name.substr(at + 5);
+  const auto dot = rest.find('.');
+  long long pid = 0, n = 0;
+  if (dot == std::string::npos || !parse_int(rest.substr(0, dot), pid) ||
+      !parse_int(rest.substr(dot + 1), n) || pid <= 0 || n < 0)
+    return -1;
+  return static_cast<long>(pid);
+}
+
+}  // namespace
+
+void check_input_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
+  if (const std::string why = not_a_file(st); !why.empty()) throw InputError(where(path, 0) + why);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
+  ::close(fd);
+}
+
+void check_output_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (const std::string why = not_a_file(st); !why.empty())
+      throw std::runtime_error(path + ": cannot write: it " + why);
+  }
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir =
+      slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::runtime_error(path + ": cannot write: No such file or directory (the folder " +
+                             dir + " does not exist)");
+}
+
+void check_output_dir(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+    throw InputError(where(path, 0) + "exists and is not a directory");
+}
+
+int remove_stale_temporaries(const std::string& dir, const std::string& prefix,
+                             std::vector<std::string>* notes) {
+  std::unique_ptr<DIR, int (*)(DIR*)> d(::opendir(dir.c_str()), ::closedir);
+  if (!d) return 0;
+  int removed = 0;
+  std::vector<std::string> names;
+  while (const dirent* e = ::readdir(d.get())) names.emplace_back(e->d_name);
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const long pid = temporary_writer(name);
+    if (pid < 0 || name.rfind(prefix, 0) != 0) continue;
+    const std::string path = dir + "/" + name;
+    if (process_running(pid)) {
+      notes->push_back(path + ": a temporary file of process " + std::to_string(pid) +
+                       ", which is running: left alone");
+    } else if (std::remove(path.c_str()) == 0) {
+      ++removed;
+      notes->push_back(path + ": removed (a temporary file left by a run that was stopped "
+                              "while writing, process " + std::to_string(pid) + ")");
+    }
+  }
+  return removed;
 }
 
 }  // namespace hexcp

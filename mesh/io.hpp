@@ -2,7 +2,9 @@
 //
 // In:  MEDIT .mesh (ASCII; Vertices, Quadrilaterals, Hexahedra; 1-based;
 //      keywords case-insensitive; '#' comments and blank lines allowed;
-//      Dimension must be 3), Wavefront .obj and .off quad surfaces.
+//      Dimension must be 3; the file must end with End, so that a file cut
+//      short at a section boundary is not read as whole), Wavefront .obj and
+//      .off quad surfaces. A UTF-8 byte-order mark at the start is skipped.
 // Out: MEDIT .mesh and VTK legacy .vtk (unstructured grid, ASCII).
 // Every error is an InputError "file:line: message". Every output is
 // written to a temporary file in the same directory and renamed over the
@@ -12,6 +14,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "mesh/types.hpp"
 
@@ -38,8 +41,29 @@ void write_vtk(std::ostream& out, const MeshData& m);
 void write_mesh(const std::string& path, const MeshData& m);
 
 /// Writes a file atomically: `fill` writes into a temporary file beside
-/// `path`, which is then renamed over `path`. Throws std::runtime_error on
-/// I/O failure (the temporary file is removed).
+/// `path` (named PATH.tmp.PID.N), which is then renamed over `path`. Throws
+/// std::runtime_error on I/O failure (the temporary file is removed).
 void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
+
+// ---------------------------------------------------------------------------
+// Path arguments: each check throws naming the path.
+
+/// `path` exists, is a regular file (not a directory, a device or a pipe)
+/// and can be opened for reading; throws InputError otherwise.
+void check_input_file(const std::string& path);
+/// `path` is absent or a regular file, in a folder that exists; throws
+/// std::runtime_error ("cannot write") otherwise.
+void check_output_file(const std::string& path);
+/// `path` is absent (it will be created) or a directory; throws InputError
+/// otherwise.
+void check_output_dir(const std::string& path);
+
+/// The temporary files of write_atomically() left in `dir` by a process
+/// that is no longer running (a killed run), for targets whose name starts
+/// with `prefix`, are removed; each removal, and each temporary file of a
+/// process still running (left alone), gets a line in `notes`. Returns how
+/// many were removed.
+int remove_stale_temporaries(const std::string& dir, const std::string& prefix,
+                             std::vector<std::string>* notes);
 
 }  // namespace hexcp

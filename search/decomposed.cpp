@@ -3,7 +3,9 @@
 
 #include "search/process_pool.hpp"
 
-#include <condition_variable>
+#include "mesh/error.hpp"
+#include "mesh/io.hpp"
+
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -55,36 +57,23 @@ DecomposedJob::~DecomposedJob() = default;
 
 bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
   const std::string dir = opt_.work_dir;
-  if (!dir.empty() && read_plan(in_dir(dir, "plan"), &plan_)) {
-    if (plan_.fingerprint != opt_.fingerprint)
+  if (!dir.empty()) {
+    lock_ = WorkDirLock::acquire(dir);
+    remove_stale_temporaries(dir, "", &warnings_);
+    plan_read_ = read_plan(in_dir(dir, "plan"), &plan_);
+    if (plan_read_ && plan_.fingerprint != opt_.fingerprint)
       throw std::runtime_error(in_dir(dir, "plan") + ": the plan was made for another job (fingerprint " +
                                plan_.fingerprint + ", this job " + opt_.fingerprint + ")");
-    plan_read_ = true;
+    std::string journal;
+    if (!plan_read_ && read_file(in_dir(dir, "journal"), &journal) && !journal.empty())
+      throw InputError(in_dir(dir, "journal") + ": a journal without its plan (" + in_dir(dir, "plan") +
+                       " is missing): its records name subproblems of a plan that is gone, and a "
+                       "new plan would give their ids to other subproblems; it is not merged "
+                       "(move the journal away to search the job again)");
   }
   if (!plan_read_) {
-    const auto start = Clock::now();
-    plan_ = Plan{};
-    plan_.fingerprint = opt_.fingerprint;
-    if (root_->failed()) {
-      plan_.failures = 1;  // as Gecode's DFS counts a failed root: no node
-    } else {
-      SubproblemSink::collect_into(&plan_.solutions);
-      const std::size_t target = static_cast<std::size_t>(std::max(1u, opt_.split)) * std::max(1u, workers);
-      Gecode::Search::Options so;
-      Expansion ex = expand(root_->clone(), target, true,
-                            [&](const Gecode::Search::Statistics& s) { return stop.stop(s, so); });
-      SubproblemSink::collect_into(nullptr);
-      for (OpenNode& n : ex.open) delete n.space;
-      stop.discard();
-      if (ex.stopped) return false;
-      plan_.nodes = ex.stats.node;
-      plan_.failures = ex.stats.fail;
-      plan_.propagations = ex.stats.propagate;
-      plan_.depth = ex.stats.depth;
-      for (OpenNode& n : ex.open) plan_.subproblems.push_back(std::move(n.path));
-    }
-    plan_.time_s = seconds_since(start);
-    if (!dir.empty()) write_plan(in_dir(dir, "plan"), plan_);
+    if (!make_plan(workers, stop)) return false;
+    if (!dir.empty()) write_plan(in_dir(dir, "plan"), &plan_);
   }
   std::lock_guard<std::mutex> lock(m_);
   nodes_ = plan_.nodes;
@@ -93,13 +82,39 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
   depth_ = plan_.depth;
   for (const Solution& s : plan_.solutions) deliver(s);
   if (!dir.empty()) {
-    journal_ = std::make_unique<Journal>(in_dir(dir, "journal"), plan_.subproblems.size(), &warnings_);
+    journal_ = std::make_unique<Journal>(in_dir(dir, "journal"), plan_.subproblems.size(),
+                                         &warnings_, plan_.id);
     for (const SubproblemResult& r : journal_->records()) add(r);
     resumed_ = done_;
   }
   // What this run did not explore (a new plan's expansion is this run's work).
   nodes_resumed_ = nodes_ - (plan_read_ ? 0 : plan_.nodes);
   work_start_ = Clock::now();
+  return true;
+}
+
+bool DecomposedJob::make_plan(unsigned workers, DriverStop& stop) {
+  const auto start = Clock::now();
+  plan_ = Plan{};
+  plan_.fingerprint = opt_.fingerprint;
+  if (root_->failed()) {
+    plan_.failures = 1;  // as Gecode's DFS counts a failed root: no node
+  } else {
+    SubproblemSink::collect_into(&plan_.solutions);
+    Gecode::Search::Options so;
+    Expansion ex = expand(root_->clone(), split_target(opt_, workers), true,
+                          [&](const Gecode::Search::Statistics& s) { return stop.stop(s, so); });
+    SubproblemSink::collect_into(nullptr);
+    for (OpenNode& n : ex.open) delete n.space;
+    stop.discard();
+    if (ex.stopped) return false;
+    plan_.nodes = ex.stats.node;
+    plan_.failures = ex.stats.fail;
+    plan_.propagations = ex.stats.propagate;
+    plan_.depth = ex.stats.depth;
+    for (OpenNode& n : ex.open) plan_.subproblems.push_back(std::move(n.path));
+  }
+  plan_.time_s = seconds_since(start);
   return true;
 }
 
@@ -213,11 +228,34 @@ SearchStats DecomposedJob::totals() const {
   return st;
 }
 
+namespace {
+
+/// Solves the pending subproblems on `threads` threads of this process,
+/// each with a root of its own.
+void solve_on_threads(DecomposedJob& job, const std::vector<std::uint64_t>& todo, unsigned threads,
+                      DriverStop& stop) {
+  std::atomic<std::size_t> next{0};
+  run_threads(
+      threads,
+      [&](unsigned) {
+        std::unique_ptr<Gecode::Space> root;
+        for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) {
+          if (stop.should_stop()) break;
+          if (!root) root = job.make_root();
+          SubproblemResult r;
+          if (!job.solve(todo[i], job.path(todo[i]), *root, stop, &r)) break;
+          if (!job.record(r)) break;
+        }
+      },
+      [&] { job.halt_now(); });
+}
+
+}  // namespace
+
 SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                            const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
   const auto start = Clock::now();
-  const unsigned threads =
-      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+  const unsigned threads = resolved_threads(opt);
   DecomposedJob job(pb, model, opt, on_solution);
   DriverStop stop(opt, job.halt());
 
@@ -225,64 +263,21 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
   // after it, while this process has one thread).
   const bool ok = job.prepare(threads, stop);
   const std::vector<std::uint64_t> todo = ok ? job.pending() : std::vector<std::uint64_t>{};
-  const bool processes = threads > 1 && opt.parallel == ParallelMode::Processes && !todo.empty();
+  // Never more workers than subproblems.
+  const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, todo.size())));
+  const bool processes = workers > 1 && opt.parallel == ParallelMode::Processes;
   std::unique_ptr<ProcessPool> pool;
-  if (processes) pool = std::make_unique<ProcessPool>(job, stop, opt, std::min<std::size_t>(threads, todo.size()));
-
-  std::mutex pm;
-  std::condition_variable pcv;
-  bool finished = false;
-  std::thread reporter;
-  if (ok && on_progress && opt.progress_every_s > 0) {
-    reporter = std::thread([&] {
-      std::unique_lock<std::mutex> lock(pm);
-      while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
-                           [&] { return finished; }))
-        on_progress(job.progress(start, stop));
-    });
-  }
-
-  std::string error;
-  if (pool) {
-    try {
-      pool->run(todo);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  } else if (ok) {
-    std::atomic<std::size_t> next{0};
-    std::mutex em;
-    std::vector<std::thread> workers;
-    for (unsigned t = 0; t < threads; ++t)
-      workers.emplace_back([&] {
-        try {
-          std::unique_ptr<Gecode::Space> root;
-          for (std::size_t i; (i = next.fetch_add(1)) < todo.size();) {
-            if (stop.should_stop()) break;
-            if (!root) root = job.make_root();
-            SubproblemResult r;
-            if (!job.solve(todo[i], job.path(todo[i]), *root, stop, &r)) break;
-            if (!job.record(r)) break;
-          }
-        } catch (const std::exception& e) {
-          std::lock_guard<std::mutex> lock(em);
-          if (error.empty()) error = e.what();
-          job.halt_now();
-        }
-      });
-    for (auto& th : workers) th.join();
-  }
+  if (processes) pool = std::make_unique<ProcessPool>(job, stop, opt, workers);
   {
-    std::lock_guard<std::mutex> lock(pm);
-    finished = true;
+    ProgressReporter reporter(ok ? opt.progress_every_s : 0,
+                              on_progress ? std::function<void()>([&] { on_progress(job.progress(start, stop)); })
+                                          : std::function<void()>());
+    if (pool) pool->run(todo);
+    else if (ok) solve_on_threads(job, todo, workers, stop);
   }
-  pcv.notify_all();
-  if (reporter.joinable()) reporter.join();
-  if (!error.empty()) throw std::runtime_error(error);
-
   SearchStats st = job.totals();
   st.time_s = seconds_since(start);
-  st.threads = threads;
+  st.threads = workers;
   st.engine = threads == 1 ? "dfs" : opt.parallel == ParallelMode::Processes ? "processes" : "threads";
   st.complete = ok && st.subproblems_done == st.subproblems;
   st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());

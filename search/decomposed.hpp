@@ -13,6 +13,7 @@
 #include "search/decompose.hpp"
 #include "search/engine_parts.hpp"
 #include "search/journal.hpp"
+#include "search/work_dir.hpp"
 
 namespace hexcp::detail {
 
@@ -31,9 +32,13 @@ class DecomposedJob {
                 const SolutionCallback& on_solution);
   ~DecomposedJob();
 
-  /// Reads the plan, or makes it (split * workers subproblems) and writes
+  /// Locks the work directory (search/work_dir.hpp) and removes the
+  /// temporary files a killed run left there (each in the warnings); reads
+  /// the plan, or makes it (split_target(workers) subproblems) and writes
   /// it; opens the journal and hands the recorded solutions to the
   /// callback. False if the expansion was stopped (nothing is written).
+  /// Throws InputError if the directory is in use or the journal is not
+  /// the plan's (a journal without a plan included).
   bool prepare(unsigned workers, DriverStop& stop);
 
   /// The subproblems not yet finished.
@@ -80,6 +85,8 @@ class DecomposedJob {
   void halt_now() { halt_.store(true); }
 
  private:
+  /// Expands the root into the plan (not written); false if stopped.
+  bool make_plan(unsigned workers, DriverStop& stop);
   void deliver(const Solution& s);
   /// Adds a finished subproblem to the totals and hands on its solutions
   /// (m_ held).
@@ -91,6 +98,7 @@ class DecomposedJob {
   const SolutionCallback& cb_;
   mutable SubproblemSink sink_;  // stateless: shared by every root
   std::unique_ptr<Gecode::Space> root_;
+  std::shared_ptr<WorkDirLock> lock_;  ///< held while the job writes its work directory
   Plan plan_;
   bool plan_read_ = false;
   std::unique_ptr<Journal> journal_;

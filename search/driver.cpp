@@ -3,9 +3,9 @@
 #include "search/decompose.hpp"
 #include "search/decomposed.hpp"
 #include "search/engine_parts.hpp"
+#include "search/gecode_par/fixed_dfs.hpp"
 
 #include <chrono>
-#include <condition_variable>
 #include <deque>
 #include <mutex>
 #include <thread>
@@ -20,163 +20,194 @@ using detail::Clock;
 using detail::Collector;
 using detail::DriverStop;
 
-struct SplitResult {
+/// What an in-memory engine explored.
+struct EngineResult {
   Gecode::Search::Statistics stats;
   bool stopped = false;
   std::size_t subproblems = 0;
 };
 
+/// The open nodes of a split, handed out to the threads one at a time.
+class OpenNodes {
+ public:
+  struct Item {
+    Gecode::Space* space = nullptr;
+    unsigned long depth = 0;
+  };
+  explicit OpenNodes(detail::Expansion& ex) {
+    for (auto& n : ex.open) open_.push_back({n.space, n.path.depth});
+  }
+  ~OpenNodes() {
+    for (Item& it : open_) delete it.space;
+  }
+  std::size_t size() const { return open_.size(); }
+  /// The next subproblem; false when none is left or the search halted.
+  bool take(Item* it) {
+    std::lock_guard<std::mutex> lock(m_);
+    if (open_.empty() || halted_.load()) return false;
+    *it = open_.front();
+    open_.pop_front();
+    return true;
+  }
+  void halt() { halted_.store(true); }
+  bool stopped() {
+    std::lock_guard<std::mutex> lock(m_);
+    return halted_.load() || !open_.empty();
+  }
+  /// Adds a thread's statistics to `total`.
+  void add(const Gecode::Search::Statistics& mine, Gecode::Search::Statistics* total) {
+    std::lock_guard<std::mutex> lock(m_);
+    total->node += mine.node;
+    total->fail += mine.fail;
+    total->propagate += mine.propagate;
+    total->depth = std::max(total->depth, mine.depth);
+  }
+
+ private:
+  std::mutex m_;
+  std::deque<Item> open_;
+  std::atomic<bool> halted_{false};
+};
+
+/// Solves open nodes with sequential DFS engines until none is left; adds
+/// what it explored to `mine`.
+void solve_open_nodes(OpenNodes& open, const Gecode::Search::Options& base, DriverStop& stop,
+                      Gecode::Search::Statistics* mine) {
+  OpenNodes::Item it;
+  while (open.take(&it)) {
+    Gecode::Search::Options o = base;
+    o.threads = 1;
+    o.clone = false;
+    Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(it.space), o);
+    while (HexSpace* sol = engine.next()) delete sol;
+    const Gecode::Search::Statistics es = engine.statistics();
+    stop.retire(es);
+    mine->node += detail::engine_nodes(es);
+    mine->fail += es.fail;
+    mine->propagate += es.propagate;
+    mine->depth = std::max(mine->depth, it.depth + es.depth);
+    if (engine.stopped()) open.halt();
+  }
+}
+
 /// With a solution limit (whole-subproblem reports would overshoot it):
 /// the embarrassingly parallel search of thesis 4.1.3: expand the tree
 /// breadth-first (one space per open node) until there are at least
-/// split * threads subproblems or nothing left to expand, then solve the
-/// subproblems with sequential DFS engines on `threads` threads. The
-/// subtrees partition the tree, so every solution is found exactly once.
-SplitResult split_search(HexSpace* root, const Gecode::Search::Options& base, unsigned threads,
-                         unsigned split, DriverStop& stop) {
-  SplitResult res;
-  const std::size_t target = static_cast<std::size_t>(std::max(1u, split)) * threads;
-  detail::Expansion ex = detail::expand(root, target, false, [&](const Gecode::Search::Statistics& s) {
-    return stop.stop(s, base);
-  });
+/// split_target() subproblems or nothing left to expand, then solve the
+/// subproblems with sequential DFS engines on at most `threads` threads
+/// (never more than there are subproblems). The subtrees partition the
+/// tree, so every solution is found exactly once.
+EngineResult split_search(HexSpace* root, const Gecode::Search::Options& base,
+                          const SearchOptions& opt, unsigned threads, DriverStop& stop) {
+  EngineResult res;
+  detail::Expansion ex = detail::expand(
+      root, split_target(opt, threads), false,
+      [&](const Gecode::Search::Statistics& s) { return stop.stop(s, base); });
   res.stats = ex.stats;
-  struct Item {
-    Gecode::Space* space;
-    unsigned long depth;
-  };
-  std::deque<Item> open;
-  for (auto& n : ex.open) open.push_back({n.space, n.path.depth});
+  OpenNodes open(ex);
   res.subproblems = open.size();
-  // Solve the subproblems.
-  std::mutex m;
-  std::atomic<bool> halted{false};
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      Gecode::Search::Statistics mine;
-      while (true) {
-        Item it;
-        {
-          std::lock_guard<std::mutex> lock(m);
-          if (open.empty() || halted.load()) break;
-          it = open.front();
-          open.pop_front();
-        }
-        Gecode::Search::Options o = base;
-        o.threads = 1;
-        o.clone = false;
-        Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(it.space), o);
-        while (HexSpace* sol = engine.next()) delete sol;
-        const Gecode::Search::Statistics es = engine.statistics();
-        stop.retire(es);
-        mine.node += detail::engine_nodes(es);
-        mine.fail += es.fail;
-        mine.propagate += es.propagate;
-        mine.depth = std::max(mine.depth, it.depth + es.depth);
-        if (engine.stopped()) halted.store(true);
-      }
-      std::lock_guard<std::mutex> lock(m);
-      res.stats.node += mine.node;
-      res.stats.fail += mine.fail;
-      res.stats.propagate += mine.propagate;
-      res.stats.depth = std::max(res.stats.depth, mine.depth);
-    });
-  for (auto& th : pool) th.join();
-  res.stopped = halted.load() || !open.empty();
-  for (Item& it : open) delete it.space;
+  const unsigned team = static_cast<unsigned>(std::min<std::size_t>(threads, open.size()));
+  detail::run_threads(
+      team,
+      [&](unsigned) {
+        Gecode::Search::Statistics mine;
+        solve_open_nodes(open, base, stop, &mine);
+        open.add(mine, &res.stats);
+      },
+      [&] { open.halt(); });
+  res.stopped = open.stopped();
   return res;
+}
+
+/// One engine over the whole tree: Gecode's sequential DFS, or with several
+/// threads its work-stealing parallel DFS (the fixed copy: see
+/// search/gecode_par/fixed_dfs.hpp).
+EngineResult whole_tree_search(HexSpace* root, const Gecode::Search::Options& so) {
+  gecode_par::FixedDFS<HexSpace> engine(root, so);
+  // Every solution is taken by the collector inside the search, so the
+  // engine itself returns none; next() returns null when the tree is
+  // exhausted or the search is stopped.
+  while (HexSpace* sol = engine.next()) delete sol;
+  EngineResult r;
+  r.stats = engine.statistics();
+  r.stopped = engine.stopped();
+  return r;
+}
+
+Gecode::Search::Options gecode_options(const SearchOptions& opt, unsigned threads,
+                                       DriverStop& stop) {
+  Gecode::Search::Options so;
+  so.threads = static_cast<double>(threads);
+  so.c_d = opt.copy_distance;
+  so.a_d = opt.adaptive_distance;
+  so.stop = &stop;
+  so.clone = false;  // the engine takes the root
+  return so;
+}
+
+/// The in-memory searches: one thread, Gecode's work stealing, or the split
+/// with a solution limit.
+SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
+                          const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  const auto start = Clock::now();
+  Collector col(opt.limit, on_solution);
+  DriverStop stop(opt, col.halt());
+  const unsigned threads = resolved_threads(opt);
+  const Gecode::Search::Options so = gecode_options(opt, threads, stop);
+  SearchStats st;
+  st.threads = threads;
+  EngineResult r;
+  {
+    detail::ProgressReporter reporter(opt.progress_every_s, on_progress ? std::function<void()>([&] {
+      Progress p;
+      p.nodes = stop.nodes();
+      p.failures = stop.fails();
+      p.solutions = col.count();
+      p.time_s = detail::seconds_since(start);
+      on_progress(p);
+    }) : std::function<void()>());
+    auto* root = new HexSpace(pb, model, col);
+    if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
+      if (threads > 1) st.engine = "gecode";
+      r = whole_tree_search(root, so);
+    } else {
+      st.engine = "threads";
+      r = split_search(root, so, opt, threads, stop);
+      st.subproblems = r.subproblems;
+      st.threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, r.subproblems)));
+    }
+  }
+  st.time_s = detail::seconds_since(start);
+  st.solutions = col.count();
+  st.complete = !r.stopped;
+  st.interrupted = stop.interrupted();
+  st.nodes = r.stats.node;
+  st.failures = r.stats.fail >= st.solutions ? r.stats.fail - st.solutions : r.stats.fail;
+  st.max_depth = r.stats.depth;
+  st.propagations = r.stats.propagate;
+  st.min_hexes_found = col.min_hexes();
+  st.min_interior_vertices_found = col.min_interior();
+  return st;
 }
 
 }  // namespace
 
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
-  const unsigned want =
-      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
+  detail::check_search_options(opt);
+  const unsigned want = resolved_threads(opt);
   // Several workers replay subproblems from roots of their own (see
   // DecomposedJob::make_root); they report whole subproblems, so a solution
-  // limit uses the in-memory split below instead.
-  if (opt.mpi || !opt.work_dir.empty() ||
-      (want > 1 && opt.parallel != ParallelMode::GecodeStealing && opt.limit == 0)) {
-    SearchStats st = opt.mpi ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
-                             : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
-    st.rules = resolve_rules(pb, model);
-    st.slots = pb.slots();
-    return st;
-  }
-  SearchStats st;
+  // limit uses the in-memory split instead.
+  const bool decomposed =
+      opt.mpi || !opt.work_dir.empty() ||
+      (want > 1 && opt.parallel != ParallelMode::GecodeStealing && opt.limit == 0);
+  SearchStats st =
+      !decomposed ? run_in_memory(pb, model, opt, on_solution, on_progress)
+      : opt.mpi   ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
+                  : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
   st.rules = resolve_rules(pb, model);
   st.slots = pb.slots();
-  const auto start = Clock::now();
-  Collector col(opt.limit, on_solution);
-  DriverStop stop(opt, col.halt());
-
-  auto* root = new HexSpace(pb, model, col);
-  Gecode::Search::Options so;
-  so.threads = opt.threads == 0 ? 0.0 : static_cast<double>(opt.threads);
-  so.c_d = opt.copy_distance;
-  so.a_d = opt.adaptive_distance;
-  so.stop = &stop;
-  so.clone = false;  // the engine takes the root
-
-  // Progress reporter.
-  std::mutex pm;
-  std::condition_variable pcv;
-  bool finished = false;
-  std::thread reporter;
-  if (on_progress && opt.progress_every_s > 0) {
-    reporter = std::thread([&] {
-      std::unique_lock<std::mutex> lock(pm);
-      while (!pcv.wait_for(lock, std::chrono::duration<double>(opt.progress_every_s),
-                           [&] { return finished; })) {
-        Progress p;
-        p.nodes = stop.nodes();
-        p.failures = stop.fails();
-        p.solutions = col.count();
-        p.time_s = detail::seconds_since(start);
-        on_progress(p);
-      }
-    });
-  }
-
-  const unsigned threads =
-      opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : opt.threads;
-  st.threads = threads;
-  Gecode::Search::Statistics s;
-  bool stopped = false;
-  if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
-    if (threads > 1) st.engine = "gecode";
-    Gecode::DFS<HexSpace> engine(root, so);
-    // Every solution is taken by the collector inside the search, so the
-    // engine itself returns none; next() returns null when the tree is
-    // exhausted or the search is stopped.
-    while (HexSpace* sol = engine.next()) delete sol;
-    s = engine.statistics();
-    stopped = engine.stopped();
-  } else {
-    st.engine = "threads";
-    SplitResult r = split_search(root, so, threads, opt.split, stop);
-    s = r.stats;
-    stopped = r.stopped;
-    st.subproblems = r.subproblems;
-  }
-  {
-    std::lock_guard<std::mutex> lock(pm);
-    finished = true;
-  }
-  pcv.notify_all();
-  if (reporter.joinable()) reporter.join();
-
-  st.time_s = std::chrono::duration<double>(Clock::now() - start).count();
-  st.solutions = col.count();
-  st.complete = !stopped;
-  st.interrupted = stop.interrupted();
-  st.nodes = s.node;
-  st.failures = s.fail >= st.solutions ? s.fail - st.solutions : s.fail;
-  st.max_depth = s.depth;
-  st.propagations = s.propagate;
-  st.min_hexes_found = col.min_hexes();
-  st.min_interior_vertices_found = col.min_interior();
   return st;
 }
 

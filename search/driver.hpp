@@ -31,12 +31,11 @@ enum class ParallelMode {
   /// replaying subproblems from a root of its own; with a solution limit,
   /// from subproblem spaces kept in memory (which share one root's data).
   Split,
-  /// Gecode's parallel DFS with work stealing. In our measurements it
-  /// sometimes loses solutions on this model (about 1 run in 25 with 8
-  /// threads, 1 in 300 with 2, block_3x1x1 H<=12 V<=6), most likely through
-  /// a race in Gecode 6.2's termination detection (a thief is counted busy
-  /// only after it has released the victim's lock; see docs/model.md).
-  /// Kept to reproduce that, not for proofs.
+  /// Gecode's parallel DFS with work stealing, built from Gecode 6.2's own
+  /// headers with its termination race fixed (search/gecode_par/: Gecode's
+  /// stock engine counts a thief busy only after releasing the victim's
+  /// lock, and can then end a search early and call it complete; see
+  /// docs/gecode-par-dfs-race.md). Sound; no subproblems, no journal.
   GecodeStealing,
 };
 
@@ -44,6 +43,10 @@ struct SearchOptions {
   unsigned threads = 1;          ///< 0 = all cores
   ParallelMode parallel = ParallelMode::Processes;
   unsigned split = 64;           ///< Split: subproblems per thread (at least)
+  /// Split: at least this many subproblems in all, whatever the threads (0:
+  /// split per thread). A work directory's job fixes it, so that its plan
+  /// does not depend on the threads of the run that makes it.
+  std::uint64_t subproblems = 0;
   std::uint64_t limit = 0;       ///< stop after this many solutions (0 = all)
   double time_limit_s = 0;       ///< 0 = none
   unsigned copy_distance = 8;    ///< Gecode's c_d
@@ -105,9 +108,29 @@ using SolutionCallback = std::function<bool(std::uint64_t index, const std::vect
                                             int interior)>;
 using ProgressCallback = std::function<void(const Progress&)>;
 
-/// Runs the search; throws std::runtime_error if a work directory's files
-/// cannot be used (the message names the file), or MPI is asked for in a
-/// build without it.
+/// The most threads a search takes: 64 per core (more would only cost
+/// memory and switching; the system's own limit is not much higher).
+unsigned max_threads();
+
+/// The threads a search runs on: `opt.threads`, or every core for 0.
+unsigned resolved_threads(const SearchOptions& opt);
+
+/// How many subproblems a split aims at for `workers` workers (it makes
+/// fewer when the tree is smaller): opt.subproblems if set, else opt.split
+/// per worker.
+std::size_t split_target(const SearchOptions& opt, unsigned workers);
+
+/// The longest time option (time limit, progress period): 1e9 s, 31 years.
+inline constexpr double max_seconds = 1e9;
+
+/// Runs the search; throws std::invalid_argument if the options are out of
+/// range (more than max_threads() threads, a time that is not a finite
+/// number of seconds up to max_seconds), InputError if a work directory is
+/// in use by another run or its journal does not belong to its plan, and
+/// std::runtime_error if a work directory's files cannot be used (the
+/// message names the file), or MPI is asked for in a build without it. A
+/// search never starts more threads or worker processes than it has
+/// subproblems.
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution = {},
                        const ProgressCallback& on_progress = {});

@@ -4,13 +4,18 @@
 // the Gecode stop object of every engine (interrupt, time limit, a halt
 // flag) that also keeps per-worker node counts for progress reports.
 // SubproblemSink: the sink of the decomposed searches, which gathers the
-// solutions of the subproblem being solved on this thread.
+// solutions of the subproblem being solved on this thread. run_threads: a
+// team of worker threads that is always joined. ProgressReporter: the
+// thread that calls the progress callback.
 #pragma once
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include <gecode/search.hh>
@@ -145,6 +150,35 @@ class DriverStop : public Gecode::Search::Stop {
   PerWorker w_[max_workers];
   std::atomic<bool> interrupted_{false}, timed_out_{false};
   std::atomic<std::uint64_t> done_nodes_{0}, done_fails_{0};
+};
+
+/// Throws std::invalid_argument if the options cannot be run: more threads
+/// than max_threads(), or a time that is not a finite number of seconds in
+/// [0, 1e9].
+void check_search_options(const SearchOptions& opt);
+
+/// Runs body(0) .. body(n - 1) on n threads and joins them all, even when a
+/// thread cannot be started or a body throws; then rethrows the first
+/// exception. `on_error` is called at the first one (to stop the others).
+void run_threads(unsigned n, const std::function<void(unsigned)>& body,
+                 const std::function<void()>& on_error);
+
+/// Calls `report` every `period_s` seconds on a thread of its own, from
+/// construction to stop() or destruction; does nothing if period_s <= 0 or
+/// `report` is empty.
+class ProgressReporter {
+ public:
+  ProgressReporter(double period_s, std::function<void()> report);
+  ~ProgressReporter();
+  ProgressReporter(const ProgressReporter&) = delete;
+  ProgressReporter& operator=(const ProgressReporter&) = delete;
+  void stop();
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool finished_ = false;
+  std::thread thread_;
 };
 
 }  // namespace hexcp::detail

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include <boost/crc.hpp>
 
+#include "mesh/error.hpp"
 #include "mesh/io.hpp"
 
 namespace hexcp::detail {
@@ -73,10 +75,18 @@ std::string crc32_hex(const std::string& bytes) {
 }
 
 bool read_file(const std::string& file, std::string* bytes) {
+  std::error_code ec;
+  const auto type = std::filesystem::status(file, ec).type();
+  if (type == std::filesystem::file_type::not_found) return false;
+  if (type != std::filesystem::file_type::regular)
+    throw std::runtime_error(file + ": " + (type == std::filesystem::file_type::directory
+                                                ? "is a directory, not a file"
+                                                : "is not a regular file"));
   std::ifstream f(file, std::ios::binary);
-  if (!f) return false;
+  if (!f) throw std::runtime_error(file + ": cannot open: " + std::strerror(errno));
   std::stringstream ss;
   ss << f.rdbuf();
+  if (f.bad()) throw std::runtime_error(file + ": read error");
   *bytes = ss.str();
   return true;
 }
@@ -92,19 +102,20 @@ bool write_all(int fd, const std::string& bytes) {
   return true;
 }
 
-std::string encode_record(const SubproblemResult& r) {
+std::string encode_record(const SubproblemResult& r, const std::string& plan) {
   std::ostringstream o;
   o << "done " << r.id << ' ' << r.nodes << ' ' << r.failures << ' ' << r.propagations << ' '
     << r.depth << ' ' << micros(r.time_s) << ' ' << r.solutions.size();
   for (const Solution& s : r.solutions) put_solution(o, s);
+  o << " plan " << plan;
   return seal(o.str());
 }
 
-bool decode_record(const std::string& line, SubproblemResult* r) {
+bool decode_record(const std::string& line, SubproblemResult* r, std::string* plan) {
   std::string body;
   if (!unseal(line, &body)) return false;
   std::istringstream in(body);
-  std::string tag;
+  std::string tag, plan_tag, plan_id;
   std::uint64_t us = 0;
   std::size_t ns = 0;
   if (!(in >> tag >> r->id >> r->nodes >> r->failures >> r->propagations >> r->depth >> us >> ns) ||
@@ -114,6 +125,8 @@ bool decode_record(const std::string& line, SubproblemResult* r) {
   r->solutions.assign(ns, Solution{});
   for (Solution& s : r->solutions)
     if (!get_solution(in, &s)) return false;
+  if (!(in >> plan_tag >> plan_id) || plan_tag != "plan") return false;
+  if (plan) *plan = plan_id;
   return at_end(in);
 }
 
@@ -137,24 +150,24 @@ bool decode_subproblem(const std::string& line, std::uint64_t* id, Path* p) {
   return at_end(in);
 }
 
-void write_plan(const std::string& file, const Plan& plan) {
+void write_plan(const std::string& file, Plan* plan) {
   std::ostringstream o;
   o << "hexcp-plan 1\n"
-    << "fingerprint " << plan.fingerprint << "\n"
-    << "expansion " << plan.nodes << ' ' << plan.failures << ' ' << plan.propagations << ' '
-    << plan.depth << ' ' << micros(plan.time_s) << "\n"
-    << "solutions " << plan.solutions.size() << "\n";
-  for (const Solution& s : plan.solutions) {
+    << "fingerprint " << plan->fingerprint << "\n"
+    << "expansion " << plan->nodes << ' ' << plan->failures << ' ' << plan->propagations << ' '
+    << plan->depth << ' ' << micros(plan->time_s) << "\n"
+    << "solutions " << plan->solutions.size() << "\n";
+  for (const Solution& s : plan->solutions) {
     o << "s";
     put_solution(o, s);
     o << "\n";
   }
-  o << "subproblems " << plan.subproblems.size() << "\n";
-  for (std::size_t i = 0; i < plan.subproblems.size(); ++i) o << encode_subproblem(i, plan.subproblems[i]);
+  o << "subproblems " << plan->subproblems.size() << "\n";
+  for (std::size_t i = 0; i < plan->subproblems.size(); ++i)
+    o << encode_subproblem(i, plan->subproblems[i]);
   const std::string body = o.str();
-  write_atomically(file, [&](std::ostream& out) {
-    out << body << "crc " << crc32_hex(body) << "\n";
-  });
+  plan->id = crc32_hex(body);
+  write_atomically(file, [&](std::ostream& out) { out << body << "crc " << plan->id << "\n"; });
 }
 
 bool read_plan(const std::string& file, Plan* plan) {
@@ -169,8 +182,8 @@ bool read_plan(const std::string& file, Plan* plan) {
   const auto last = all.rfind("\ncrc ", all.size() - 2);
   if (last == std::string::npos) throw damaged("no checksum line");
   const std::string body = all.substr(0, last + 1);
-  if (all.substr(last + 1) != "crc " + crc32_hex(body) + "\n")
-    throw damaged("checksum mismatch");
+  plan->id = crc32_hex(body);
+  if (all.substr(last + 1) != "crc " + plan->id + "\n") throw damaged("checksum mismatch");
   std::istringstream in(body);
   std::string line;
   int lineno = 0;
@@ -210,45 +223,54 @@ bool read_plan(const std::string& file, Plan* plan) {
   return true;
 }
 
-Journal::Journal(std::string file, std::size_t subproblems, std::vector<std::string>* warnings)
-    : file_(std::move(file)), done_(subproblems, false) {
+Journal::Journal(std::string file, std::size_t subproblems, std::vector<std::string>* warnings,
+                 std::string plan)
+    : file_(std::move(file)), plan_(std::move(plan)), done_(subproblems, false) {
   bool rewrite = false;
-  {
-    std::string all;
-    if (read_file(file_, &all)) {
-      std::size_t pos = 0;
-      int lineno = 0;
-      while (pos < all.size()) {
-        const auto nl = all.find('\n', pos);
-        const std::string line = all.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos + 1);
-        pos = nl == std::string::npos ? all.size() : nl + 1;
-        ++lineno;
-        SubproblemResult r;
-        std::string why;
-        if (!decode_record(line, &r))
-          why = line.back() == '\n' ? "its checksum or form is wrong" : "it is cut short";
-        else if (r.id >= subproblems)
-          why = "subproblem " + std::to_string(r.id) + " is not in the plan";
-        else if (done_[r.id])
-          why = "subproblem " + std::to_string(r.id) + " is recorded twice";
-        if (!why.empty()) {
-          warnings->push_back(file_ + ":" + std::to_string(lineno) + ": record dropped (" + why +
-                              "); its subproblem will be redone");
-          rewrite = true;
-          continue;
-        }
-        done_[r.id] = true;
-        records_.push_back(std::move(r));
-      }
-    }
-  }
-  if (rewrite)
+  if (load(warnings, &rewrite) && rewrite)
     write_atomically(file_, [&](std::ostream& o) {
-      for (const SubproblemResult& r : records_) o << encode_record(r);
+      for (const SubproblemResult& r : records_) o << encode_record(r, plan_);
     });
   fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(file_ + ": cannot open the journal: " + std::strerror(errno));
   last_sync_ = now_s();
+}
+
+bool Journal::load(std::vector<std::string>* warnings, bool* rewrite) {
+  std::string all;
+  if (!read_file(file_, &all)) return false;
+  std::size_t pos = 0;
+  for (int lineno = 1; pos < all.size(); ++lineno) {
+    const auto nl = all.find('\n', pos);
+    const std::string line = all.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos + 1);
+    pos = nl == std::string::npos ? all.size() : nl + 1;
+    const std::string at = file_ + ":" + std::to_string(lineno);
+    SubproblemResult r;
+    std::string plan, why;
+    if (!decode_record(line, &r, &plan))
+      why = line.back() == '\n' ? "its checksum or form is wrong" : "it is cut short";
+    else if (plan != plan_)
+      throw InputError(at + ": a record of another plan (" + plan + "; the plan beside it is " +
+                       plan_ + "): this journal was not made with this plan, and its subproblem "
+                       "ids would name other subproblems; it is not merged (move it away to "
+                       "search the job again)");
+    else if (r.id >= done_.size())
+      why = "subproblem " + std::to_string(r.id) + " is not in the plan";
+    else if (done_[r.id]) {
+      warnings->push_back(at + ": record dropped (subproblem " + std::to_string(r.id) +
+                          " is recorded twice; the first record counts)");
+      *rewrite = true;
+      continue;
+    }
+    if (!why.empty()) {
+      warnings->push_back(at + ": record dropped (" + why + "); its subproblem will be redone");
+      *rewrite = true;
+      continue;
+    }
+    done_[r.id] = true;
+    records_.push_back(std::move(r));
+  }
+  return true;
 }
 
 Journal::~Journal() {
@@ -259,7 +281,7 @@ Journal::~Journal() {
 }
 
 void Journal::append(const SubproblemResult& r) {
-  if (!write_all(fd_, encode_record(r)))
+  if (!write_all(fd_, encode_record(r, plan_)))
     throw std::runtime_error(file_ + ": cannot append to the journal: " + std::strerror(errno));
   if (r.id < done_.size()) done_[r.id] = true;
   if (now_s() - last_sync_ >= 1.0) sync();

@@ -86,85 +86,104 @@ SearchStats worker(const mpi::communicator& world, DecomposedJob& job, const Sea
   return st;
 }
 
-SearchStats master(const mpi::communicator& world, DecomposedJob& job, const SearchOptions& opt,
-                   const ProgressCallback& on_progress) {
-  const auto start = Clock::now();
-  const int workers = world.size() - 1;
-  DriverStop stop(opt, job.halt());
-  const bool ok = job.prepare(static_cast<unsigned>(workers), stop);
-  std::vector<std::uint64_t> todo;
-  if (ok) todo = job.pending();
-  std::size_t next = 0;
-  int stopped_workers = 0, busy = 0;
-  bool stopping = !ok;
-  std::string error;
-  auto last_progress = Clock::now();
-  Backoff wait;
-  // Gives the worker its next subproblem, or stops it.
-  auto hand_out = [&](int w) {
-    if (!stopping && next < todo.size()) {
-      const std::uint64_t id = todo[next++];
-      world.send(w, Work, encode_subproblem(id, job.path(id)));
-      ++busy;
-    } else {
-      world.send(w, Stop, 0);
-      ++stopped_workers;
+/// Rank 0: hands out the subproblems and records the results.
+class Master {
+ public:
+  Master(const mpi::communicator& world, DecomposedJob& job, const SearchOptions& opt)
+      : world_(world), job_(job), opt_(opt), workers_(world.size() - 1), stop_(opt, job.halt()) {}
+
+  SearchStats run(const ProgressCallback& on_progress) {
+    const bool ok = job_.prepare(static_cast<unsigned>(workers_), stop_);
+    if (ok) todo_ = job_.pending();
+    stopping_ = !ok;
+    auto last_progress = Clock::now();
+    Backoff wait;
+    while (stopped_workers_ < workers_) {
+      if (!stopping_ && (stop_requested(opt_, start_) || job_.halt().load())) stopping_ = true;
+      if (on_progress && opt_.progress_every_s > 0 &&
+          seconds_since(last_progress) >= opt_.progress_every_s) {
+        last_progress = Clock::now();
+        on_progress(job_.progress(start_, stop_));
+      }
+      if (auto s = world_.iprobe(mpi::any_source, mpi::any_tag)) {
+        wait.reset();
+        take(*s);
+      } else {
+        wait.nap();
+      }
     }
-  };
-  while (stopped_workers < workers) {
-    if (!stopping && (stop_requested(opt, start) || job.halt().load())) stopping = true;
-    if (on_progress && opt.progress_every_s > 0 &&
-        seconds_since(last_progress) >= opt.progress_every_s) {
-      last_progress = Clock::now();
-      on_progress(job.progress(start, stop));
-    }
-    auto s = world.iprobe(mpi::any_source, mpi::any_tag);
-    if (!s) {
-      wait.nap();
-      continue;
-    }
-    wait.reset();
-    const int w = s->source();
-    switch (s->tag()) {
+    if (!error_.empty()) throw std::runtime_error(error_);
+    return stats(ok);
+  }
+
+ private:
+  /// Takes the message `s` announces; the sender gets its next subproblem
+  /// (or is stopped), unless the message was not one of ours.
+  void take(const mpi::status& s) {
+    const int w = s.source();
+    switch (s.tag()) {
       case Ready: {
         int dummy;
-        world.recv(w, Ready, dummy);
+        world_.recv(w, Ready, dummy);
         break;
       }
       case Result: {
         std::string line;
-        world.recv(w, Result, line);
-        --busy;
-        if (!job.record_line(line, "MPI rank " + std::to_string(w), &error)) stopping = true;
+        world_.recv(w, Result, line);
+        if (!job_.record_line(line, "MPI rank " + std::to_string(w), &error_)) stopping_ = true;
         break;
       }
       case Aborted: {
         unsigned long long id;
-        world.recv(w, Aborted, id);
-        --busy;
-        stopping = true;
+        world_.recv(w, Aborted, id);
+        stopping_ = true;
         break;
       }
       default: {
-        if (error.empty()) error = "MPI master: an unknown message from rank " + std::to_string(w);
+        if (error_.empty()) error_ = "MPI master: an unknown message from rank " + std::to_string(w);
         std::string junk;
-        world.recv(w, s->tag(), junk);
-        stopping = true;
-        continue;
+        world_.recv(w, s.tag(), junk);
+        stopping_ = true;
+        return;
       }
     }
     hand_out(w);
   }
-  if (!error.empty()) throw std::runtime_error(error);
-  SearchStats st = job.totals();
-  st.time_s = seconds_since(start);
-  st.threads = static_cast<unsigned>(workers);
-  st.ranks = static_cast<unsigned>(world.size());
-  st.engine = "mpi";
-  st.complete = ok && st.subproblems_done == st.subproblems;
-  st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());
-  return st;
-}
+
+  /// Gives the worker its next subproblem, or stops it.
+  void hand_out(int w) {
+    if (!stopping_ && next_ < todo_.size()) {
+      const std::uint64_t id = todo_[next_++];
+      world_.send(w, Work, encode_subproblem(id, job_.path(id)));
+    } else {
+      world_.send(w, Stop, 0);
+      ++stopped_workers_;
+    }
+  }
+
+  SearchStats stats(bool ok) const {
+    SearchStats st = job_.totals();
+    st.time_s = seconds_since(start_);
+    st.threads = static_cast<unsigned>(workers_);
+    st.ranks = static_cast<unsigned>(world_.size());
+    st.engine = "mpi";
+    st.complete = ok && st.subproblems_done == st.subproblems;
+    st.interrupted = stop_.interrupted() || (opt_.interrupt && opt_.interrupt->load());
+    return st;
+  }
+
+  const mpi::communicator& world_;
+  DecomposedJob& job_;
+  const SearchOptions& opt_;
+  const int workers_;
+  const Clock::time_point start_ = Clock::now();
+  DriverStop stop_;
+  std::vector<std::uint64_t> todo_;
+  std::size_t next_ = 0;
+  int stopped_workers_ = 0;
+  bool stopping_ = false;
+  std::string error_;
+};
 
 }  // namespace
 
@@ -188,7 +207,7 @@ SearchStats run_decomposed_mpi(const Problem& pb, const ModelOptions& model,
   // this process before the caller could.
   try {
     DecomposedJob job(pb, model, opt, on_solution);
-    if (world.rank() == 0) return master(world, job, opt, on_progress);
+    if (world.rank() == 0) return Master(world, job, opt).run(on_progress);
     SearchStats st = worker(world, job, opt);
     st.ranks = static_cast<unsigned>(world.size());
     return st;

@@ -128,91 +128,97 @@ void ProcessPool::run(const std::vector<std::uint64_t>& todo) {
     void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
     ~IgnorePipe() { std::signal(SIGPIPE, old); }
   } ignore_pipe;
-  std::size_t next = 0;
-  bool stopping = false, signalled = false;
-  std::string error;
-  auto hand_out = [&](Worker& w) {
-    if (!stopping && next < todo.size()) {
-      const std::uint64_t id = todo[next++];
-      if (write_all(w.to, encode_subproblem(id, job_.path(id)))) {
-        w.busy = true;
-        return;
-      }
-      if (error.empty()) error = "a worker process stopped reading";
-      stopping = true;
-    }
-    if (w.to >= 0) ::close(w.to);  // no more work: the worker ends
-    w.to = -1;
-  };
+  todo_ = &todo;
+  next_ = 0;
+  stopping_ = signalled_ = false;
+  error_.clear();
   for (Worker& w : w_) hand_out(w);
-  while (true) {
-    std::vector<pollfd> fds;
-    std::vector<Worker*> who;
-    for (Worker& w : w_)
-      if (w.from >= 0) {
-        fds.push_back({w.from, POLLIN, 0});
-        who.push_back(&w);
-      }
-    if (fds.empty()) break;
-    if (!stopping &&
-        ((opt_.interrupt && opt_.interrupt->load()) || job_.halt().load())) {
-      stopping = true;
-    }
-    if (stopping && !signalled) {
-      // Stop the subproblems in progress (a signal from the terminal has
-      // reached the workers already; one sent to hexcp alone has not).
-      signalled = true;
-      for (Worker& w : w_)
-        if (w.busy && w.pid > 0) ::kill(w.pid, SIGTERM);
-      for (Worker& w : w_)
-        if (!w.busy && w.to >= 0) {
-          ::close(w.to);
-          w.to = -1;
-        }
-    }
-    const int n = ::poll(fds.data(), fds.size(), 100);
-    if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    if (n <= 0) {
-      if (!stopping && stop_.should_stop()) stopping = true;  // the time limit (workers stop too)
-      continue;
-    }
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& w = *who[i];
-      std::string line;
-      // One read per readiness; complete lines are taken from the buffer.
-      char chunk[65536];
-      const ssize_t k = ::read(w.from, chunk, sizeof chunk);
-      if (k < 0 && errno == EINTR) continue;
-      if (k <= 0) {  // the worker has ended
-        ::close(w.from);
-        w.from = -1;
-        if (w.busy && !stopping) {
-          if (error.empty()) error = "a worker process ended in the middle of a subproblem";
-          stopping = true;
-        }
-        w.busy = false;
-        continue;
-      }
-      w.buf.append(chunk, static_cast<std::size_t>(k));
-      for (std::size_t nl; (nl = w.buf.find('\n')) != std::string::npos;) {
-        line = w.buf.substr(0, nl + 1);
-        w.buf.erase(0, nl + 1);
-        w.busy = false;
-        if (line.rfind("aborted ", 0) == 0) {
-          stopping = true;
-        } else if (line.rfind("error ", 0) == 0) {
-          if (error.empty()) error = "a worker process: " + line.substr(6, line.size() - 7);
-          stopping = true;
-        } else if (!job_.record_line(line, "a worker process", &error)) {
-          stopping = true;
-        }
-        hand_out(w);
-      }
-    }
+  while (poll_workers()) {
   }
   finish();
-  if (!error.empty()) throw std::runtime_error(error);
+  if (!error_.empty()) throw std::runtime_error(error_);
+}
+
+void ProcessPool::hand_out(Worker& w) {
+  if (!stopping_ && next_ < todo_->size()) {
+    const std::uint64_t id = (*todo_)[next_++];
+    if (write_all(w.to, encode_subproblem(id, job_.path(id)))) {
+      w.busy = true;
+      return;
+    }
+    fail("a worker process stopped reading");
+  }
+  if (w.to >= 0) ::close(w.to);  // no more work: the worker ends
+  w.to = -1;
+}
+
+void ProcessPool::fail(const std::string& why) {
+  if (error_.empty()) error_ = why;
+  stopping_ = true;
+}
+
+void ProcessPool::stop_workers() {
+  // Stop the subproblems in progress (a signal from the terminal has
+  // reached the workers already; one sent to hexcp alone has not).
+  signalled_ = true;
+  for (Worker& w : w_)
+    if (w.busy && w.pid > 0) ::kill(w.pid, SIGTERM);
+  for (Worker& w : w_)
+    if (!w.busy && w.to >= 0) {
+      ::close(w.to);
+      w.to = -1;
+    }
+}
+
+bool ProcessPool::poll_workers() {
+  std::vector<pollfd> fds;
+  std::vector<Worker*> who;
+  for (Worker& w : w_)
+    if (w.from >= 0) {
+      fds.push_back({w.from, POLLIN, 0});
+      who.push_back(&w);
+    }
+  if (fds.empty()) return false;
+  if (!stopping_ && ((opt_.interrupt && opt_.interrupt->load()) || job_.halt().load()))
+    stopping_ = true;
+  if (stopping_ && !signalled_) stop_workers();
+  const int n = ::poll(fds.data(), fds.size(), 100);
+  if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+  if (n <= 0) {
+    if (!stopping_ && stop_.should_stop()) stopping_ = true;  // the time limit (workers stop too)
+    return true;
+  }
+  for (std::size_t i = 0; i < fds.size(); ++i)
+    if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) read_worker(*who[i]);
+  return true;
+}
+
+void ProcessPool::read_worker(Worker& w) {
+  // One read per readiness; complete lines are taken from the buffer.
+  char chunk[65536];
+  const ssize_t k = ::read(w.from, chunk, sizeof chunk);
+  if (k < 0 && errno == EINTR) return;
+  if (k <= 0) {  // the worker has ended
+    ::close(w.from);
+    w.from = -1;
+    if (w.busy && !stopping_) fail("a worker process ended in the middle of a subproblem");
+    w.busy = false;
+    return;
+  }
+  w.buf.append(chunk, static_cast<std::size_t>(k));
+  for (std::size_t nl; (nl = w.buf.find('\n')) != std::string::npos;) {
+    const std::string line = w.buf.substr(0, nl + 1);
+    w.buf.erase(0, nl + 1);
+    w.busy = false;
+    if (line.rfind("aborted ", 0) == 0) {
+      stopping_ = true;
+    } else if (line.rfind("error ", 0) == 0) {
+      fail("a worker process: " + line.substr(6, line.size() - 7));
+    } else if (!job_.record_line(line, "a worker process", &error_)) {
+      stopping_ = true;
+    }
+    hand_out(w);
+  }
 }
 
 }  // namespace hexcp::detail

@@ -45,11 +45,27 @@ class ProcessPool {
     std::string buf;
   };
   void finish();
+  /// Gives the worker its next subproblem, or closes its input.
+  void hand_out(Worker& w);
+  /// Records the first error and stops handing out work.
+  void fail(const std::string& why);
+  /// Stops the workers' subproblems in progress and closes the idle ones.
+  void stop_workers();
+  /// Waits up to 0.1 s for the workers' output and takes it; false when
+  /// every worker has ended.
+  bool poll_workers();
+  /// Takes what the worker wrote: results, aborts, errors, or its end.
+  void read_worker(Worker& w);
 
   DecomposedJob& job_;
   DriverStop& stop_;
   const SearchOptions& opt_;
   std::vector<Worker> w_;
+  // The state of run():
+  const std::vector<std::uint64_t>* todo_ = nullptr;
+  std::size_t next_ = 0;
+  bool stopping_ = false, signalled_ = false;
+  std::string error_;
 };
 
 }  // namespace hexcp::detail

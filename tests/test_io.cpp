@@ -143,13 +143,13 @@ TEST_CASE("io: MEDIT comments, blank lines, case, tokens across lines, skipped s
   CHECK(m.quad_line == std::vector<int>{19});
 }
 
-TEST_CASE("io: MEDIT without MeshVersionFormatted, Dimension or End is accepted") {
-  const MeshData m = medit("Vertices 1 0 0 0 0\n");
+TEST_CASE("io: MEDIT without MeshVersionFormatted or Dimension is accepted") {
+  const MeshData m = medit("Vertices 1 0 0 0 0\nEnd\n");
   CHECK(m.points.size() == 1);
 }
 
 TEST_CASE("io: MEDIT elements before Vertices are range-checked at the end") {
-  CHECK(medit("Quadrilaterals 1 1 2 3 4 0\nVertices 4 0 0 0 0 1 0 0 0 1 1 0 0 0 1 0 0\n")
+  CHECK(medit("Quadrilaterals 1 1 2 3 4 0\nVertices 4 0 0 0 0 1 0 0 0 1 1 0 0 0 1 0 0\nEnd\n")
             .quads.size() == 1);
   CHECK_THROWS_WITH_AS(
       medit("Quadrilaterals 1\n1 2 3 5 0\nVertices 4 0 0 0 0 1 0 0 0 1 1 0 0 0 1 0 0\n"),

@@ -135,7 +135,9 @@ TEST_CASE("journal: a resumed search redoes only what is missing, and drops dama
     CHECK(f.stats.nodes == ref.stats.nodes);
     // The journal is whole again: every subproblem once, every record good.
     std::vector<std::string> warnings;
-    detail::Journal j((dir.path / "journal").string(), f.stats.subproblems, &warnings);
+    detail::Plan plan;
+    REQUIRE(detail::read_plan((dir.path / "plan").string(), &plan));
+    detail::Journal j((dir.path / "journal").string(), f.stats.subproblems, &warnings, plan.id);
     CHECK(warnings.empty());
     CHECK(j.records().size() == f.stats.subproblems);
     // A resumed finished job does no work and reports the same.
