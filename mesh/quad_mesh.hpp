@@ -64,6 +64,12 @@ class QuadMesh {
   MeshData to_data() const;
 
  private:
+  /// The components from the component of each quad, with their figures.
+  void build_components(const std::vector<int>& qcomp, int ncomp);
+  /// Orients each component away from the domain where the coordinates
+  /// tell; `flip` marks the quads reversed from the input.
+  void orient_outward(std::vector<char>* flip);
+
   std::string source_;
   std::vector<Vec3> points_;
   std::vector<Quad> quads_;

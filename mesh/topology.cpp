@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <set>
 
@@ -29,11 +28,11 @@ bool mesh_is_bipartite(const std::vector<Hex>& hexes, int num_vertices) {
   return true;
 }
 
-long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges,
-                long* cycle_rank) {
-  using Word = std::uint64_t;
-  // Distinct quads: a quad is its two diagonals (a 4-cycle is determined by
-  // them, up to rotation and direction).
+namespace {
+
+/// Distinct quads: a quad is its two diagonals (a 4-cycle is determined by
+/// them, up to rotation and direction).
+std::vector<Quad> distinct_quads(const std::vector<Quad>& input) {
   std::set<std::array<int, 4>> seen;
   std::vector<Quad> quads;
   for (const Quad& q : input) {
@@ -42,6 +41,11 @@ long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges
     if (d2 < d1) std::swap(d1, d2);
     if (seen.insert({d1[0], d1[1], d2[0], d2[1]}).second) quads.push_back(q);
   }
+  return quads;
+}
+
+/// The edges of each quad, numbered; *num_edges gets their number.
+std::vector<std::array<int, 4>> quad_edge_ids(const std::vector<Quad>& quads, int* num_edges) {
   std::map<std::pair<int, int>, int> edge_id;
   std::vector<std::array<int, 4>> quad_edges(quads.size());
   for (size_t q = 0; q < quads.size(); ++q)
@@ -51,9 +55,23 @@ long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges
       auto it = edge_id.emplace(key, static_cast<int>(edge_id.size())).first;
       quad_edges[q][i] = it->second;
     }
-  const int ne = static_cast<int>(edge_id.size()), nq = static_cast<int>(quads.size());
+  *num_edges = static_cast<int>(edge_id.size());
+  return quad_edges;
+}
+
+}  // namespace
+
+long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges,
+                long* cycle_rank) {
+  using Word = std::uint64_t;
+  const std::vector<Quad> quads = distinct_quads(input);
+  int ne = 0;
+  const std::vector<std::array<int, 4>> quad_edges = quad_edge_ids(quads, &ne);
+  const int nq = static_cast<int>(quads.size());
   const int we = (ne + 63) / 64, wq = (nq + 63) / 64;
-  // Each row: edge bits (we words), then the set of quads it sums (wq words).
+  // Gaussian elimination over Z2. Each row: edge bits (we words), then the
+  // set of quads it sums (wq words); a quad whose boundary reduces to zero
+  // closes a 2-cycle made of the quads summed.
   const int w = we + wq;
   std::vector<Word> rows;
   std::vector<int> pivot_row(ne, -1);
@@ -82,7 +100,6 @@ long odd_2cycle(const std::vector<Quad>& input, long* num_quads, long* num_edges
       rows.insert(rows.end(), v.begin(), v.end());
       continue;
     }
-    // The quads summed form a 2-cycle.
     ++rank_of_cycles;
     long count = 0;
     for (int i = 0; i < wq; ++i) count += std::popcount(v[we + i]);
@@ -130,73 +147,92 @@ bool faces_form_disk(unsigned shared) {
 
 }  // namespace
 
-bool ball_by_shelling(const std::vector<Hex>& hexes, long budget) {
-  const int nh = static_cast<int>(hexes.size());
-  if (nh == 0) return false;
-  std::map<int, int> vcount;                  // vertex -> hexahedra left containing it
-  std::map<std::array<int, 2>, int> ecount;   // edge -> hexahedra left
-  std::map<std::array<int, 4>, int> fcount;   // face (sorted) -> hexahedra left
-  auto edge_key = [](int a, int b) { return std::array<int, 2>{std::min(a, b), std::max(a, b)}; };
-  auto face_key = [](const Hex& h, int f) {
+namespace {
+
+/// The hexahedra left in a shelling, with how many of them contain each
+/// vertex, edge and face.
+class Shelling {
+ public:
+  explicit Shelling(const std::vector<Hex>& hexes) : hexes_(hexes), alive_(hexes.size(), 1) {
+    for (const Hex& h : hexes_) account(h, +1);
+  }
+
+  /// Whether the hexahedra left can be peeled down to one (depth-first over
+  /// peeling orders, remembering sets already shown stuck), within `budget`
+  /// steps.
+  bool peel(int left, long budget) {
+    if (left == 1) return true;
+    if (stuck_.count(alive_) || ++steps_ > budget) return false;
+    for (int k = 0; k < static_cast<int>(hexes_.size()); ++k) {
+      if (!alive_[k] || !peelable(k)) continue;
+      account(hexes_[k], -1);
+      alive_[k] = 0;
+      const bool ok = peel(left - 1, budget);
+      alive_[k] = 1;
+      account(hexes_[k], +1);
+      if (ok) return true;
+      if (steps_ > budget) return false;
+    }
+    stuck_.insert(alive_);
+    return false;
+  }
+
+ private:
+  static std::array<int, 2> edge_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+  static std::array<int, 4> face_key(const Hex& h, int f) {
     std::array<int, 4> k;
     for (int i = 0; i < 4; ++i) k[i] = h[cube::faces[f][i]];
     std::sort(k.begin(), k.end());
     return k;
-  };
-  auto account = [&](const Hex& h, int d) {
-    for (int v : h) vcount[v] += d;
-    for (auto [a, b] : cube::edges) ecount[edge_key(h[a], h[b])] += d;
-    for (int f = 0; f < 6; ++f) fcount[face_key(h, f)] += d;
-  };
-  // Whether hexahedron k meets the others left in a disk of its faces.
-  auto peelable = [&](int k) {
-    const Hex& h = hexes[k];
+  }
+  void account(const Hex& h, int d) {
+    for (int v : h) vcount_[v] += d;
+    for (auto [a, b] : cube::edges) ecount_[edge_key(h[a], h[b])] += d;
+    for (int f = 0; f < 6; ++f) fcount_[face_key(h, f)] += d;
+  }
+  /// Whether edge (a, b) of the cube lies in one of the faces `shared`.
+  static bool edge_in_faces(int a, int b, unsigned shared) {
+    for (int f = 0; f < 6; ++f) {
+      if (!(shared & (1u << f))) continue;
+      const auto& c = cube::faces[f];
+      for (int i = 0; i < 4; ++i)
+        if ((c[i] == a && c[(i + 1) & 3] == b) || (c[i] == b && c[(i + 1) & 3] == a)) return true;
+    }
+    return false;
+  }
+  /// Whether hexahedron k meets the others left in a disk of its faces.
+  bool peelable(int k) {
+    const Hex& h = hexes_[k];
     unsigned shared = 0;
     for (int f = 0; f < 6; ++f)
-      if (fcount[face_key(h, f)] > 1) shared |= 1u << f;
+      if (fcount_[face_key(h, f)] > 1) shared |= 1u << f;
     if (!faces_form_disk(shared)) return false;
     unsigned vin = 0;
     for (int f = 0; f < 6; ++f)
       if (shared & (1u << f))
         for (int i : cube::faces[f]) vin |= 1u << i;
     for (int i = 0; i < 8; ++i)
-      if (vcount[h[i]] > 1 && !(vin & (1u << i))) return false;
-    for (auto [a, b] : cube::edges) {
-      if (ecount[edge_key(h[a], h[b])] <= 1) continue;
-      bool in_face = false;
-      for (int f = 0; f < 6 && !in_face; ++f) {
-        if (!(shared & (1u << f))) continue;
-        const auto& c = cube::faces[f];
-        for (int i = 0; i < 4; ++i)
-          if ((c[i] == a && c[(i + 1) & 3] == b) || (c[i] == b && c[(i + 1) & 3] == a))
-            in_face = true;
-      }
-      if (!in_face) return false;
-    }
+      if (vcount_[h[i]] > 1 && !(vin & (1u << i))) return false;
+    for (auto [a, b] : cube::edges)
+      if (ecount_[edge_key(h[a], h[b])] > 1 && !edge_in_faces(a, b, shared)) return false;
     return true;
-  };
-  for (const Hex& h : hexes) account(h, +1);
-  // Depth-first over peeling orders, remembering sets already shown stuck.
-  std::vector<char> alive(nh, 1);
-  std::set<std::vector<char>> stuck;
-  long steps = 0;
-  std::function<bool(int)> peel = [&](int left) -> bool {
-    if (left == 1) return true;
-    if (stuck.count(alive) || ++steps > budget) return false;
-    for (int k = 0; k < nh; ++k) {
-      if (!alive[k] || !peelable(k)) continue;
-      account(hexes[k], -1);
-      alive[k] = 0;
-      const bool ok = peel(left - 1);
-      alive[k] = 1;
-      account(hexes[k], +1);
-      if (ok) return true;
-      if (steps > budget) return false;
-    }
-    stuck.insert(alive);
-    return false;
-  };
-  return peel(nh);
+  }
+
+  const std::vector<Hex>& hexes_;
+  std::map<int, int> vcount_;                 // vertex -> hexahedra left containing it
+  std::map<std::array<int, 2>, int> ecount_;  // edge -> hexahedra left
+  std::map<std::array<int, 4>, int> fcount_;  // face (sorted) -> hexahedra left
+  std::vector<char> alive_;
+  std::set<std::vector<char>> stuck_;
+  long steps_ = 0;
+};
+
+}  // namespace
+
+bool ball_by_shelling(const std::vector<Hex>& hexes, long budget) {
+  if (hexes.empty()) return false;
+  Shelling s(hexes);
+  return s.peel(static_cast<int>(hexes.size()), budget);
 }
 
 }  // namespace hexcp
