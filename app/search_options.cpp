@@ -211,7 +211,8 @@ void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::st
 
 namespace {
 
-/// The files in `dir` whose names start with `prefix`, sorted.
+/// The files in `dir` whose names start with `prefix`, sorted (temporary
+/// files of running processes included).
 std::vector<std::filesystem::path> files_named(const std::string& dir, const std::string& prefix) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
@@ -239,9 +240,13 @@ int prepare_output_dir(const std::string& dir, const std::string& prefix, bool o
     std::cerr << me << dir << ": cannot create directory: " << ec.message() << "\n";
     return 1;
   }
-  std::vector<std::string> notes;
-  remove_stale_temporaries(dir, prefix, &notes);
-  for (const std::string& n : notes) std::cerr << me << n << "\n";
+  const TemporaryFiles tmp = remove_stale_temporaries(dir, prefix);
+  for (const std::string& n : tmp.notes) std::cerr << me << n << "\n";
+  if (tmp.running > 0) {
+    std::cerr << me << dir << ": another process is writing there (see above): give another "
+              << "directory\n";
+    return exit_usage;
+  }
   const std::vector<std::filesystem::path> old = own ? std::vector<std::filesystem::path>{}
                                                      : files_named(dir, prefix);
   if (!old.empty() && !overwrite) {

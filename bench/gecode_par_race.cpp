@@ -9,10 +9,11 @@
 //
 //   gecode_par_race [--engine stock|fixed|both] [--runs N] [--threads T]
 //
-// Exit status: 0 if the fixed engine (when run) never lost a solution, 1 if
-// it did, 2 on a usage error. The stock engine's losses are reported, not
-// judged: they are the bug. ctest runs `--engine fixed` as the test of the
-// fixed engine (gecode_par.fixed_exact).
+// Exit status: 1 if the engine judged lost a solution in some run, 0 if not,
+// 2 on a usage error. The engine judged is the one asked for; with both, the
+// fixed one (the stock engine's losses are then reported only: they are the
+// bug). ctest runs `--engine fixed` as the test of the fixed engine
+// (gecode_par.fixed_exact); `--engine stock` fails the same check.
 //
 // Without hexcp (stock engine only), the same file builds as
 //   g++ -std=c++17 -O2 -DSTOCK_ONLY gecode_par_race.cpp -lgecodesearch -lgecodeminimodel
@@ -130,10 +131,10 @@ int main(int argc, char** argv) {
   }
   std::printf("%d Booleans, sum (i+1) x_i = %d: %llu solutions; %u runs with %u threads\n", kVars,
               kTotal, kSolutions, runs, threads);
-  if (engine != "fixed") count_losses<StockDFS>("stock", runs, threads);
+  unsigned judged = 0;
+  if (engine != "fixed") judged = count_losses<StockDFS>("stock", runs, threads);
 #ifndef STOCK_ONLY
-  if (engine != "stock")
-    return count_losses<hexcp::gecode_par::FixedDFS>("fixed", runs, threads) == 0 ? 0 : 1;
+  if (engine != "stock") judged = count_losses<hexcp::gecode_par::FixedDFS>("fixed", runs, threads);
 #endif
-  return 0;
+  return judged == 0 ? 0 : 1;
 }

@@ -6,9 +6,11 @@
 // hexahedra). Used by pyramid_lower_bound.cpp and spindle_lower_bound.cpp.
 #pragma once
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "mesh/io.hpp"
@@ -54,11 +56,38 @@ inline QuadMesh bundled(const char* name, int argc, char** argv) {
   return QuadMesh::from_data(read_mesh(dir + "/" + name));
 }
 
-/// The value of option `flag` (an integer), or `fallback`.
-inline int int_option(int argc, char** argv, const char* flag, int fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (!std::strcmp(argv[i], flag)) return std::atoi(argv[i + 1]);
+/// The value of option `flag`, an integer from lo to hi, or `fallback`.
+/// Throws std::invalid_argument for anything else.
+inline int int_option(int argc, char** argv, const char* flag, int fallback, int lo, int hi) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], flag)) continue;
+    char* end = nullptr;
+    errno = 0;
+    const long v = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+    if (i + 1 == argc || end == argv[i + 1] || *end || errno || v < lo || v > hi)
+      throw std::invalid_argument(std::string(flag) + " wants an integer from " +
+                                  std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(v);
+  }
   return fallback;
+}
+
+/// --threads T: 0 (all cores) up to max_threads().
+inline unsigned threads_option(int argc, char** argv) {
+  return static_cast<unsigned>(
+      int_option(argc, argv, "--threads", 0, 0, static_cast<int>(max_threads())));
+}
+
+/// Runs an example's body; an error (a missing data file, a bad option)
+/// ends it with a message and status 2.
+template <class Body>
+int guarded(const char* program, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  }
 }
 
 }  // namespace hexcp::example

@@ -800,11 +800,10 @@ void check_output_dir(const std::string& path) {
     throw InputError(where(path, 0) + "exists and is not a directory");
 }
 
-int remove_stale_temporaries(const std::string& dir, const std::string& prefix,
-                             std::vector<std::string>* notes) {
+TemporaryFiles remove_stale_temporaries(const std::string& dir, const std::string& prefix) {
+  TemporaryFiles found;
   std::unique_ptr<DIR, int (*)(DIR*)> d(::opendir(dir.c_str()), ::closedir);
-  if (!d) return 0;
-  int removed = 0;
+  if (!d) return found;
   std::vector<std::string> names;
   while (const dirent* e = ::readdir(d.get())) names.emplace_back(e->d_name);
   std::sort(names.begin(), names.end());
@@ -813,15 +812,16 @@ int remove_stale_temporaries(const std::string& dir, const std::string& prefix,
     if (pid < 0 || name.rfind(prefix, 0) != 0) continue;
     const std::string path = dir + "/" + name;
     if (process_running(pid)) {
-      notes->push_back(path + ": a temporary file of process " + std::to_string(pid) +
-                       ", which is running: left alone");
+      ++found.running;
+      found.notes.push_back(path + ": a temporary file of process " + std::to_string(pid) +
+                            ", which is running: left alone");
     } else if (std::remove(path.c_str()) == 0) {
-      ++removed;
-      notes->push_back(path + ": removed (a temporary file left by a run that was stopped "
-                              "while writing, process " + std::to_string(pid) + ")");
+      ++found.removed;
+      found.notes.push_back(path + ": removed (a temporary file left by a run that was stopped "
+                                   "while writing, process " + std::to_string(pid) + ")");
     }
   }
-  return removed;
+  return found;
 }
 
 }  // namespace hexcp

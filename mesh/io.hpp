@@ -58,12 +58,16 @@ void check_output_file(const std::string& path);
 /// otherwise.
 void check_output_dir(const std::string& path);
 
-/// The temporary files of write_atomically() left in `dir` by a process
-/// that is no longer running (a killed run), for targets whose name starts
-/// with `prefix`, are removed; each removal, and each temporary file of a
-/// process still running (left alone), gets a line in `notes`. Returns how
-/// many were removed.
-int remove_stale_temporaries(const std::string& dir, const std::string& prefix,
-                             std::vector<std::string>* notes);
+/// What remove_stale_temporaries() found.
+struct TemporaryFiles {
+  int removed = 0;  ///< left by processes no longer running, removed
+  int running = 0;  ///< of processes still running, left alone
+  std::vector<std::string> notes;  ///< one line per file, naming it
+};
+
+/// Removes the temporary files of write_atomically() that a process no
+/// longer running (a killed run) left in `dir`, for targets whose name
+/// starts with `prefix`; those of a process still running are left alone.
+TemporaryFiles remove_stale_temporaries(const std::string& dir, const std::string& prefix);
 
 }  // namespace hexcp

@@ -59,7 +59,7 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
   const std::string dir = opt_.work_dir;
   if (!dir.empty()) {
     lock_ = WorkDirLock::acquire(dir);
-    remove_stale_temporaries(dir, "", &warnings_);
+    for (std::string& n : remove_stale_temporaries(dir, "").notes) warnings_.push_back(std::move(n));
     plan_read_ = read_plan(in_dir(dir, "plan"), &plan_);
     if (plan_read_ && plan_.fingerprint != opt_.fingerprint)
       throw std::runtime_error(in_dir(dir, "plan") + ": the plan was made for another job (fingerprint " +

@@ -34,3 +34,9 @@ add_test(NAME bench.suite_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/suit
 set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all strategies that finished agree")
 add_test(NAME bench.parallel_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/parallel.py $<TARGET_FILE:hexcp> --smoke)
 set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "parallel benchmark: all runs agree")
+
+# Gecode's work-stealing DFS with its termination race fixed (docs/gecode-par-dfs-race.md): the
+# plain-Gecode reproducer, on the fixed engine only, must give the exact count (498) in every one
+# of many runs at 8 threads (`gecode_par_race --engine stock` shows the stock engine losing).
+add_test(NAME gecode_par.fixed_exact COMMAND gecode_par_race --engine fixed --runs 100 --threads 8)
+set_tests_properties(gecode_par.fixed_exact PROPERTIES TIMEOUT 120)
