@@ -100,8 +100,18 @@ Job read_job(const std::string& dir) {
     job.args.push_back(line.substr(4));
   }
   if (job.args.empty()) throw std::runtime_error(file + ": the job has no boundary");
+  // The first argument names the boundary's copy beside the job.
+  if (job.args[0].rfind("boundary.", 0) != 0 || job.args[0].find('/') != std::string::npos)
+    throw std::runtime_error(file + ":2: expected the boundary's copy (boundary.EXT), found '" +
+                             job.args[0].substr(0, 40) + "'");
   const std::string boundary = (fs::path(dir) / job.args[0]).string();
-  job.fingerprint = crc32_hex(all) + crc32_hex(slurp(boundary));
+  std::string copy;
+  try {
+    copy = slurp(boundary);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file + ": the job's copy of the boundary: " + e.what());
+  }
+  job.fingerprint = crc32_hex(all) + crc32_hex(copy);
   job.args[0] = boundary;
   return job;
 }

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -42,9 +43,17 @@ void put_solution(std::ostream& o, const Solution& s) {
     for (int v : h) o << ' ' << v;
 }
 
+/// At most as many items as characters are left in `in` (each item takes
+/// at least two, a space and a digit): a count in a damaged line cannot ask
+/// for more memory than the line itself holds.
+bool fits(std::istream& in, std::size_t count, std::size_t limit) {
+  const std::streamsize left = std::max<std::streamsize>(in.rdbuf()->in_avail(), 0);
+  return count <= limit && count <= static_cast<std::size_t>(left);
+}
+
 bool get_solution(std::istream& in, Solution* s) {
   std::size_t nh = 0;
-  if (!(in >> s->interior >> nh) || s->interior < 0 || nh > (1u << 20)) return false;
+  if (!(in >> s->interior >> nh) || s->interior < 0 || !fits(in, nh, 1u << 20)) return false;
   s->hexes.assign(nh, Hex{});
   for (Hex& h : s->hexes)
     for (int& v : h)
@@ -119,7 +128,7 @@ bool decode_record(const std::string& line, SubproblemResult* r, std::string* pl
   std::uint64_t us = 0;
   std::size_t ns = 0;
   if (!(in >> tag >> r->id >> r->nodes >> r->failures >> r->propagations >> r->depth >> us >> ns) ||
-      tag != "done" || ns > (1u << 30))
+      tag != "done" || !fits(in, ns, 1u << 30))
     return false;
   r->time_s = static_cast<double>(us) * 1e-6;
   r->solutions.assign(ns, Solution{});
@@ -143,7 +152,7 @@ bool decode_subproblem(const std::string& line, std::uint64_t* id, Path* p) {
   std::istringstream in(body);
   std::string tag;
   std::size_t n = 0;
-  if (!(in >> tag >> *id >> p->depth >> n) || tag != "sub" || n > (1u << 26)) return false;
+  if (!(in >> tag >> *id >> p->depth >> n) || tag != "sub" || !fits(in, n, 1u << 26)) return false;
   p->words.assign(n, 0);
   for (unsigned& w : p->words)
     if (!(in >> w)) return false;
@@ -207,12 +216,14 @@ bool read_plan(const std::string& file, Plan* plan) {
   }
   std::size_t n = 0;
   if (!(next() >> tag >> n) || tag != "solutions") throw bad("no solution count");
+  if (!fits(in, n, 1u << 30)) throw bad("a solution count beyond the file");
   plan->solutions.assign(n, Solution{});
   for (Solution& s : plan->solutions) {
     std::istringstream l = next();
     if (!(l >> tag) || tag != "s" || !get_solution(l, &s) || !at_end(l)) throw bad("bad solution");
   }
   if (!(next() >> tag >> n) || tag != "subproblems") throw bad("no subproblem count");
+  if (!fits(in, n, 1u << 30)) throw bad("a subproblem count beyond the file");
   plan->subproblems.assign(n, Path{});
   for (std::size_t i = 0; i < n; ++i) {
     next();

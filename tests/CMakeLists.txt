@@ -40,3 +40,18 @@ set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EX
 # of many runs at 8 threads (`gecode_par_race --engine stock` shows the stock engine losing).
 add_test(NAME gecode_par.fixed_exact COMMAND gecode_par_race --engine fixed --runs 100 --threads 8)
 set_tests_properties(gecode_par.fixed_exact PROPERTIES TIMEOUT 120)
+
+# A deterministic mutational fuzzer over the readers (.mesh, .obj, .off, solution, job, plan and
+# journal files; tests/fuzz_readers.cpp): every mutant is read or refused with a message naming its
+# file; a sample also goes through the hexcp binary, which must exit 0, 1 or 2.
+add_executable(hexcp_fuzz fuzz_readers.cpp)
+target_link_libraries(hexcp_fuzz PRIVATE hexcp_app)
+add_dependencies(hexcp_fuzz hexcp)
+add_test(NAME fuzz.readers COMMAND hexcp_fuzz ${PROJECT_SOURCE_DIR} $<TARGET_FILE:hexcp> --mutants 3000 --seed 1)
+set_tests_properties(fuzz.readers PROPERTIES TIMEOUT 120)
+
+# No function outside tests/ longer than 60 lines (scripts/function_length.py). Checked here on the
+# folders in which they have been split so far; model/, propagators/, branchers/ and symmetry/ are
+# being rewritten (the per-node-cost issue) and join the list once they are.
+add_test(NAME style.function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_length.py
+         ${PROJECT_SOURCE_DIR} app search mesh examples)
