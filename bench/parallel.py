@@ -11,6 +11,8 @@ machine), K = 64, R = 3, T = nproc, MPI ranks 2..T+1. Measures `hexcp search BOU
   split       -t T --split K --parallel threads|processes, T = 2..max: the breadth-first split
               into >= K*T subproblems, solved on T threads of one process or T forked worker
               processes (at T = 1 hexcp runs the plain DFS, so the table shows plain there);
+  gecode      -t T --parallel gecode, T = 2..max: Gecode's work-stealing parallel DFS (the copy
+              with its termination race fixed, search/gecode_par/);
   decomposed  -t T --split K --work-dir DIR [--parallel threads|processes], T = 1..max: the same
               split with a journal (each subproblem replayed from an archived path, its record
               appended to DIR/journal);
@@ -125,6 +127,7 @@ def configurations(a, mpi_ranks):
     c = [("plain T=1", "plain", 1, "")]
     for t in range(2, a.max_threads + 1):
         c += [("split %s T=%d" % (m, t), "split", t, m) for m in ("threads", "processes")]
+        c += [("gecode T=%d" % t, "gecode", t, "gecode")]
     c += [("decomposed T=1", "decomposed", 1, "")]
     for t in range(2, a.max_threads + 1):
         c += [("decomposed %s T=%d" % (m, t), "decomposed", t, m) for m in ("threads", "processes")]
@@ -141,6 +144,8 @@ def run_one(a, kind, k, mode, rep, tmp, mpirun):
         cmd = base + ["-t", "1"] + a.extra
     elif kind == "split":
         cmd = base + ["-t", str(k), "--split", str(a.split), "--parallel", mode] + a.extra
+    elif kind == "gecode":
+        cmd = base + ["-t", str(k), "--parallel", "gecode"] + a.extra
     elif kind == "decomposed":
         work = os.path.join(tmp, "decomposed-%sT%d-r%d" % (mode, k, rep))
         cmd = base + ["-t", str(k), "--split", str(a.split), "--work-dir", work] + \
@@ -386,7 +391,8 @@ def main():
         s["speedup_search"] = (plain["time_s"] / s["time_s"]
                                if plain["time_s"] and s["time_s"] else None)
         s["efficiency"] = s["speedup"] / s["workers"] if s["speedup"] else None
-    # Overheads: decomposed against plain/split at the same T; MPI against decomposed at T = N-1.
+    # Overheads: decomposed against plain/split at the same T; Gecode's work stealing against the
+    # split in processes (the default) at the same T; MPI against decomposed at T = N-1.
     by = {(s["kind"], s["workers"], s["mode"]): s for s in summary}
     for s in summary:
         other = None
@@ -395,6 +401,8 @@ def main():
                 by.get(("split", s["workers"], s["mode"]))
         elif s["kind"] == "split":
             other = by.get(("split", s["workers"], "threads")) if s["mode"] == "processes" else None
+        elif s["kind"] == "gecode":
+            other = by.get(("split", s["workers"], "processes"))  # the default engine
         elif s["kind"] == "mpi":
             other = by.get(("decomposed", s["workers"], "processes")) or \
                 by.get(("decomposed", s["workers"], ""))
