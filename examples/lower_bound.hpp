@@ -90,4 +90,37 @@ int guarded(const char* program, Body&& body) {
   }
 }
 
+/// An example program: a bundled boundary proved level by level, by
+/// interior vertices then by hexahedra, against what the thesis proved.
+struct LowerBoundExample {
+  const char* program;  ///< for messages
+  const char* file;     ///< in examples/data/
+  const char* title;
+  int interior, hexes;                ///< the levels proved by default
+  int thesis_interior, thesis_hexes;  ///< the thesis: none with fewer
+};
+
+/// The whole program: `--interior K`, `--hexes K`, `--threads T`, `--data DIR`.
+/// Exit status 0, 1 if a mesh is found below the thesis's bounds (which
+/// would contradict it), 2 on an error.
+inline int lower_bound_main(int argc, char** argv, const LowerBoundExample& e) {
+  return guarded(e.program, [&] {
+    const QuadMesh boundary = bundled(e.file, argc, argv);
+    const int interior = int_option(argc, argv, "--interior", e.interior, 0, 1000);
+    const int hexes = int_option(argc, argv, "--hexes", e.hexes, 1, 1000);
+    const unsigned threads = threads_option(argc, argv);
+    std::printf("%s: %d vertices, %d quads\n", e.title, boundary.num_vertices(),
+                boundary.num_quads());
+    std::printf("by interior vertices (at most 200 hexahedra):\n");
+    const int v = prove_levels(boundary, By::InteriorVertices, 0, interior, threads);
+    std::printf("by hexahedra (interior vertices not bounded):\n");
+    const int h = prove_levels(boundary, By::Hexahedra, 1, hexes, threads);
+    std::printf("proven here: no mesh with at most %d interior vertices, none with at most %d "
+                "hexahedra\n", v, h);
+    std::printf("the thesis proved: none with fewer than %d interior vertices or %d hexahedra\n",
+                e.thesis_interior, e.thesis_hexes);
+    return v < -1 || h < -1 ? 1 : 0;  // a mesh found here would contradict the thesis
+  });
+}
+
 }  // namespace hexcp::example

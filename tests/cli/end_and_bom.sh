@@ -3,13 +3,7 @@
 # a message naming it, while the whole file is read; a UTF-8 byte-order mark
 # at the start of a .mesh, .obj or .off file is skipped.
 #   bash end_and_bom.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (end_and_bom.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-json_get() { tail -n 1 "$1" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())[sys.argv[1]])' "$2"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 "$hexcp" info "$data/pyramid.mesh" --json >"$tmp/ref" || fail "info of the pyramid exited $?"
 quads="$(json_get "$tmp/ref" quads)"

@@ -3,20 +3,7 @@
 # search; SIGINT stops cleanly and says how to resume; a damaged journal
 # record is reported and its subproblem redone; misuse exits 2.
 #   bash journal.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (journal.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-bg=""
-cleanup() {
-  if [[ -n "$bg" ]]; then kill -KILL "$bg" 2>/dev/null || true; fi
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-
-# json_get FILE KEY: a value of the JSON object on FILE's last line
-json_get() { tail -n 1 "$1" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())[sys.argv[1]])' "$2"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 # same_meshes DIR1 DIR2: both hold solution-000001.mesh ... solution-N.mesh,
 # with the same hexahedra (as vertex lists) in some order

@@ -5,13 +5,7 @@
 # refused likewise; and the plan is a function of the job alone: made again
 # with other threads, it has the same subproblems.
 #   bash journal_plan.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (journal_plan.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-json_get() { tail -n 1 "$1" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())[sys.argv[1]])' "$2"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 box="$data/block_3x1x1.mesh"
 "$hexcp" search "$box" -H 12 -V 6 -q --json >"$tmp/ref.out" 2>/dev/null || fail "the plain search exited $?"

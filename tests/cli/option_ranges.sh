@@ -3,12 +3,7 @@
 # must be finite numbers of seconds from 0 (none) to 1e9: each bad value
 # gives exit 2 and a message naming the option, at once.
 #   bash option_ranges.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (option_ranges.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 # refused OPTION VALUE CMD...: exit 2 within 20 s, a message naming --OPTION;
 # memory is capped, so that a wrapped-around count fails fast rather than

@@ -6,12 +6,8 @@
 # a process still running are left alone. `bound -o` does the same for its
 # level-* files.
 #   bash output_dir.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (output_dir.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
+
 box="$data/block_3x1x1.mesh"
 count() { find "$1" -name "$2" | wc -l; }
 

@@ -3,12 +3,8 @@
 # a solution, an .obj or .off surface, a --resume, -o or --work-dir
 # directory gives exit 2 and a message naming it, never an abort.
 #   bash path_args.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$(realpath "$1")"
-data="$(realpath "$2")/examples/data"
-fail() { echo "FAIL (path_args.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
+
 cd "$tmp"
 mkdir d.mesh d.obj d.off
 echo "not a directory" >file.txt

@@ -2,17 +2,7 @@
 # quad count is answered at once, bad input exits 2, --json's last line
 # parses, and SIGINT stops a long search with exit 130 and "complete":false.
 #   bash search.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (search.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-bg=""
-cleanup() {
-  if [[ -n "$bg" ]]; then kill -KILL "$bg" 2>/dev/null || true; fi
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 # last_json FILE KEY=PYTHON_VALUE...: the last line of FILE is a JSON object
 # with these values

@@ -3,13 +3,8 @@
 # bound, instead of an abort; and a search never starts more threads or
 # worker processes than it has subproblems.
 #   bash thread_limit.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (thread_limit.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-json_get() { tail -n 1 "$1" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())[sys.argv[1]])' "$2"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
+
 cores="$(nproc)"
 max=$((64 * cores))
 

@@ -4,17 +4,7 @@
 # goes on undisturbed; once the holder is gone (SIGINT, or kill -9: the lock
 # is the kernel's), a resume is let in.
 #   bash work_dir_lock.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-data="$2/examples/data"
-fail() { echo "FAIL (work_dir_lock.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-bg=""
-cleanup() {
-  if [[ -n "$bg" ]]; then kill -KILL "$bg" 2>/dev/null || true; fi
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
 # start_holder DIR: a long search (the pyramid, V <= 12, minutes) that
 # writes DIR; returns once it has recorded a subproblem
