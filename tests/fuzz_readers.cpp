@@ -6,7 +6,8 @@
 // the structured solutions of examples/data/grids/, a job file, and the plan
 // and journal of a small decomposed search. Each mutant (1 to 4 mutations:
 // bit flips, interesting bytes, deleted, duplicated or swapped ranges and
-// lines, cuts, numbers replaced by edge values, stray keywords) is fed to
+// lines, cuts, numbers replaced by edge values (anywhere, or in a line
+// chosen by its kind, so that header counts are hit), stray keywords) is fed to
 // the reader in this process, and then to what the command does next with
 // what it read (the surface's validation; the mesh check, topology and
 // shelling of a solution). Job, plan and journal mutants are re-sealed
@@ -32,6 +33,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <map>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -103,9 +106,30 @@ std::vector<std::pair<std::size_t, std::size_t>> tokens(const std::string& s) {
   return t;
 }
 
+/// A token of a line replaced by an edge value, the line chosen by kind
+/// first (its first word: each kind of line is as likely, so that the one
+/// header line with a count is hit as often as the many element lines).
+void mutate_line_of_a_kind(std::string& s, Random& r) {
+  std::map<std::string, std::vector<std::size_t>> kinds;  // first word -> line starts
+  for (std::size_t b = 0; b < s.size();) {
+    const std::size_t e = std::min(s.find('\n', b), s.size());
+    const auto t = tokens(s.substr(b, e - b));
+    if (!t.empty()) kinds[s.substr(b + t[0].first, t[0].second - t[0].first)].push_back(b);
+    b = e + 1;
+  }
+  if (kinds.empty()) return;
+  auto kind = kinds.begin();
+  std::advance(kind, static_cast<long>(r.below(kinds.size())));
+  const std::size_t b = kind->second[r.below(kind->second.size())];
+  const std::size_t e = std::min(s.find('\n', b), s.size());
+  const auto t = tokens(s.substr(b, e - b));
+  const auto [tb, te] = t[r.below(t.size())];
+  s.replace(b + tb, te - tb, interesting_numbers[r.below(std::size(interesting_numbers))]);
+}
+
 void mutate_once(std::string& s, Random& r) {
   const std::size_t n = s.size();
-  switch (r.below(9)) {
+  switch (r.below(10)) {
     case 0:  // flip a bit
       if (n) s[r.below(n)] ^= static_cast<char>(1u << r.below(8));
       break;
@@ -146,6 +170,9 @@ void mutate_once(std::string& s, Random& r) {
       for (auto& l : lines) s += l;
       break;
     }
+    case 8:
+      mutate_line_of_a_kind(s, r);
+      break;
     default: {  // a token repeated many times
       const auto t = tokens(s);
       if (t.empty()) break;
@@ -288,12 +315,22 @@ Seeds make_seeds(const fs::path& src, const fs::path& work) {
   fs::create_directories(so.work_dir);
   const Problem pb(QuadMesh::from_data(read_mesh((data / "block_3x1x1.mesh").string())), Limits{7, 4});
   const SearchStats st = run_search(pb, ModelOptions{}, so);
-  s.plan = slurp(work / "wd" / "plan");
-  s.journal = slurp(work / "wd" / "journal");
-  s.subproblems = st.subproblems;
+  // The times of the plan and the records zeroed, so that the seeds, and
+  // so the mutants, are the same in every run.
   detail::Plan plan;
   detail::read_plan((work / "wd" / "plan").string(), &plan);
+  plan.time_s = 0;
+  detail::write_plan((work / "plan").string(), &plan);
+  s.plan = slurp(work / "plan");
   s.plan_id = plan.id;
+  std::istringstream records(slurp(work / "wd" / "journal"));
+  for (std::string line; std::getline(records, line);) {
+    detail::SubproblemResult r;
+    if (!detail::decode_record(line + "\n", &r)) throw std::runtime_error("a damaged seed record");
+    r.time_s = 0;
+    s.journal += detail::encode_record(r, plan.id);
+  }
+  s.subproblems = st.subproblems;
   return s;
 }
 
