@@ -214,8 +214,9 @@ CheckedSolution check_solution(const QuadMesh& b, const std::string& file, bool 
   c.valid = c.read_error.empty() && c.mesh.valid;
   // On a boundary of balls both invariants are necessary: a mesh that
   // fails one is a mesh of another 3-manifold.
+  const TopologyReport& t = c.topology;
   c.topology_ok = !topology || !c.read_error.empty() ||
-                  (c.topology.bipartite && c.topology.even_2cycles && c.ball != BallAnswer::NotBall);
+                  (t.bipartite && t.even_2cycles && c.ball != BallAnswer::NotBall);
   c.bad = !c.valid || (!c.topology_ok && b.bounds_balls());
   return c;
 }

@@ -104,7 +104,8 @@ void add_engine_options(po::options_description& desc) {
       "time-limit", po::value<double>()->default_value(0), "stop after S seconds (0 = none)")(
       "progress", po::value<double>()->default_value(5),
       "progress on stderr every S seconds (0 = never)")(
-      "copy-distance", po::value<long long>()->default_value(8), "Gecode's recomputation c_d (0..65536)")(
+      "copy-distance", po::value<long long>()->default_value(8),
+      "Gecode's recomputation c_d (0..65536)")(
       "adaptive-distance", po::value<long long>()->default_value(2),
       "Gecode's adaptive recomputation a_d (0..65536)");
 }

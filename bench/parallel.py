@@ -3,7 +3,7 @@
 
   bench/parallel.py HEXCP [BOUNDARY] [-H H] [-V V] [--split K] [--repeats R] [--max-threads T]
                     [--mpi-ranks N1,N2,...|none] [--cap SECONDS] [--csv OUT.csv] [--json OUT.json]
-                    [--keep-work-dirs] [--smoke] [-- EXTRA hexcp flags]
+                    [--only KIND,...] [--keep-work-dirs] [--smoke] [-- EXTRA hexcp flags]
 
 Defaults: examples/data/pyramid.mesh -H 200 -V 11 (about a minute single-threaded on a 2-core
 machine), K = 64, R = 3, T = nproc, MPI ranks 2..T+1. Measures `hexcp search BOUNDARY -H H -V V`:
@@ -299,6 +299,9 @@ def main():
     ap.add_argument("--json", default="", help="default bench/results/parallel-...json; - = none")
     ap.add_argument("--keep-work-dirs", action="store_true",
                     help="keep the work directories (their path is printed)")
+    ap.add_argument("--only", default="",
+                    help="comma-separated kinds to run (plain, split, gecode, decomposed, mpi); "
+                         "default all (plain, the baseline, always runs)")
     ap.add_argument("--smoke", action="store_true")
     a = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
     a.extra = extra
@@ -339,6 +342,9 @@ def main():
         print("NOTE: " + n, flush=True)
 
     configs = configurations(a, ranks)
+    if a.only:
+        kinds = {k.strip() for k in a.only.split(",")} | {"plain"}
+        configs = [c for c in configs if c[1] in kinds]
     runs, bad, ref = [], [], None
     for rep in range(1, a.repeats + 1):
         for (name, kind, k, mode) in configs:

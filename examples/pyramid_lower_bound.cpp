@@ -13,6 +13,6 @@ using namespace hexcp::example;
 int main(int argc, char** argv) {
   // Proved by default: up to 10 interior vertices and 9 hexahedra (the thesis proved
   // no mesh with fewer than 18 interior vertices or 17 hexahedra).
-  return lower_bound_main(argc, argv,
-                          {"pyramid_lower_bound", "pyramid.mesh", "Schneiders' pyramid", 10, 9, 18, 17});
+  return lower_bound_main(
+      argc, argv, {"pyramid_lower_bound", "pyramid.mesh", "Schneiders' pyramid", 10, 9, 18, 17});
 }

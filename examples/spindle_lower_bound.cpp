@@ -13,6 +13,6 @@ using namespace hexcp::example;
 int main(int argc, char** argv) {
   // Proved by default: up to 19 interior vertices and 14 hexahedra (the thesis proved
   // no mesh with fewer than 29 interior vertices or 21 hexahedra).
-  return lower_bound_main(argc, argv,
-                          {"spindle_lower_bound", "spindle.mesh", "the octagonal spindle", 19, 14, 29, 21});
+  return lower_bound_main(
+      argc, argv, {"spindle_lower_bound", "spindle.mesh", "the octagonal spindle", 19, 14, 29, 21});
 }

@@ -71,9 +71,10 @@ std::size_t glue(const std::vector<std::array<int, 4>>& tets, regina::Triangulat
       const int b = it->second.first;
       int img[4];
       for (int i = 0; i < 4; ++i)
-        img[i] = i == facet ? it->second.second
-                            : static_cast<int>(std::find(tets[b].begin(), tets[b].end(), tets[a][i]) -
-                                               tets[b].begin());
+        img[i] = i == facet
+                     ? it->second.second
+                     : static_cast<int>(std::find(tets[b].begin(), tets[b].end(), tets[a][i]) -
+                                        tets[b].begin());
       simp[a]->join(facet, simp[b], regina::Perm<4>(img[0], img[1], img[2], img[3]));
       open.erase(it);
     }

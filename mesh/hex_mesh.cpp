@@ -199,7 +199,8 @@ void check_faces(const QuadMesh& boundary, const FaceUses& face_uses, HexMeshRep
     if (uses.size() > 2) {
       std::string s = "face " + quad_str(uses[0].cycle) + " lies in " +
                       std::to_string(uses.size()) + " hexahedra (";
-      for (size_t i = 0; i < uses.size(); ++i) s += (i ? ", " : "") + std::to_string(uses[i].hex + 1);
+      for (size_t i = 0; i < uses.size(); ++i)
+        s += (i ? ", " : "") + std::to_string(uses[i].hex + 1);
       fail(s + ")");
     } else if (uses.size() == 2) {
       check_interior_face(uses, it != bquad.end(), it != bquad.end() ? it->second : -1, fail);

@@ -593,7 +593,8 @@ Quad read_off_face(const std::vector<std::string_view>& t, long long nv, std::si
   auto fail = [&](const std::string& msg) { throw InputError(where(name, line) + msg); };
   long long k;
   if (!parse_int(t[0], k)) fail("expected a vertex count, found " + quote(t[0]));
-  if (k != 4) fail("face with " + std::to_string(k) + " vertices: hexcp reads quadrilateral surfaces only");
+  if (k != 4)
+    fail("face with " + std::to_string(k) + " vertices: hexcp reads quadrilateral surfaces only");
   if (t.size() < 5) fail("expected 4 vertex indices, found " + std::to_string(t.size() - 1));
   Quad q{};
   for (int j = 0; j < 4; ++j) {
@@ -776,7 +777,8 @@ void check_input_file(const std::string& path) {
     throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
   if (const std::string why = not_a_file(st); !why.empty()) throw InputError(where(path, 0) + why);
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
+  if (fd < 0)
+    throw InputError(where(path, 0) + "cannot open: " + errno_text(errno, "unknown error"));
   ::close(fd);
 }
 

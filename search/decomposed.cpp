@@ -59,14 +59,17 @@ bool DecomposedJob::prepare(unsigned workers, DriverStop& stop) {
   const std::string dir = opt_.work_dir;
   if (!dir.empty()) {
     lock_ = WorkDirLock::acquire(dir);
-    for (std::string& n : remove_stale_temporaries(dir, "").notes) warnings_.push_back(std::move(n));
+    for (std::string& n : remove_stale_temporaries(dir, "").notes)
+      warnings_.push_back(std::move(n));
     plan_read_ = read_plan(in_dir(dir, "plan"), &plan_);
     if (plan_read_ && plan_.fingerprint != opt_.fingerprint)
-      throw std::runtime_error(in_dir(dir, "plan") + ": the plan was made for another job (fingerprint " +
+      throw std::runtime_error(in_dir(dir, "plan") +
+                               ": the plan was made for another job (fingerprint " +
                                plan_.fingerprint + ", this job " + opt_.fingerprint + ")");
     std::string journal;
     if (!plan_read_ && read_file(in_dir(dir, "journal"), &journal) && !journal.empty())
-      throw InputError(in_dir(dir, "journal") + ": a journal without its plan (" + in_dir(dir, "plan") +
+      throw InputError(in_dir(dir, "journal") + ": a journal without its plan (" +
+                       in_dir(dir, "plan") +
                        " is missing): its records name subproblems of a plan that is gone, and a "
                        "new plan would give their ids to other subproblems; it is not merged "
                        "(move the journal away to search the job again)");
@@ -253,7 +256,8 @@ void solve_on_threads(DecomposedJob& job, const std::vector<std::uint64_t>& todo
 }  // namespace
 
 SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
-                           const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+                           const SolutionCallback& on_solution,
+                           const ProgressCallback& on_progress) {
   const auto start = Clock::now();
   const unsigned threads = resolved_threads(opt);
   DecomposedJob job(pb, model, opt, on_solution);
@@ -264,21 +268,25 @@ SearchStats run_decomposed(const Problem& pb, const ModelOptions& model, const S
   const bool ok = job.prepare(threads, stop);
   const std::vector<std::uint64_t> todo = ok ? job.pending() : std::vector<std::uint64_t>{};
   // Never more workers than subproblems.
-  const unsigned workers = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, todo.size())));
+  const unsigned workers =
+      static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, todo.size())));
   const bool processes = workers > 1 && opt.parallel == ParallelMode::Processes;
   std::unique_ptr<ProcessPool> pool;
   if (processes) pool = std::make_unique<ProcessPool>(job, stop, opt, workers);
   {
-    ProgressReporter reporter(ok ? opt.progress_every_s : 0,
-                              on_progress ? std::function<void()>([&] { on_progress(job.progress(start, stop)); })
-                                          : std::function<void()>());
-    if (pool) pool->run(todo);
-    else if (ok) solve_on_threads(job, todo, workers, stop);
+    ProgressReporter reporter(ok && on_progress ? opt.progress_every_s : 0,
+                              [&] { on_progress(job.progress(start, stop)); });
+    if (pool)
+      pool->run(todo);
+    else if (ok)
+      solve_on_threads(job, todo, workers, stop);
   }
   SearchStats st = job.totals();
   st.time_s = seconds_since(start);
   st.threads = workers;
-  st.engine = threads == 1 ? "dfs" : opt.parallel == ParallelMode::Processes ? "processes" : "threads";
+  st.engine = threads == 1                              ? "dfs"
+              : opt.parallel == ParallelMode::Processes ? "processes"
+                                                        : "threads";
   st.complete = ok && st.subproblems_done == st.subproblems;
   st.interrupted = stop.interrupted() || (opt.interrupt && opt.interrupt->load());
   return st;

@@ -148,7 +148,8 @@ Gecode::Search::Options gecode_options(const SearchOptions& opt, unsigned thread
 /// The in-memory searches: one thread, Gecode's work stealing, or the split
 /// with a solution limit.
 SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
-                          const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+                          const SolutionCallback& on_solution,
+                          const ProgressCallback& on_progress) {
   const auto start = Clock::now();
   Collector col(opt.limit, on_solution);
   DriverStop stop(opt, col.halt());
@@ -158,14 +159,15 @@ SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const Se
   st.threads = threads;
   EngineResult r;
   {
-    detail::ProgressReporter reporter(opt.progress_every_s, on_progress ? std::function<void()>([&] {
+    auto report = [&] {
       Progress p;
       p.nodes = stop.nodes();
       p.failures = stop.fails();
       p.solutions = col.count();
       p.time_s = detail::seconds_since(start);
       on_progress(p);
-    }) : std::function<void()>());
+    };
+    detail::ProgressReporter reporter(on_progress ? opt.progress_every_s : 0, report);
     auto* root = new HexSpace(pb, model, col);
     if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
       if (threads > 1) st.engine = "gecode";
@@ -174,7 +176,8 @@ SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const Se
       st.engine = "threads";
       r = split_search(root, so, opt, threads, stop);
       st.subproblems = r.subproblems;
-      st.threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, r.subproblems)));
+      st.threads = static_cast<unsigned>(
+          std::max<std::size_t>(1, std::min<std::size_t>(threads, r.subproblems)));
     }
   }
   st.time_s = detail::seconds_since(start);

@@ -201,10 +201,13 @@ bool read_plan(const std::string& file, Plan* plan) {
     ++lineno;
     return std::istringstream(line);
   };
-  auto bad = [&](const char* what) { return damaged(std::string(what) + " at line " + std::to_string(lineno)); };
+  auto bad = [&](const char* what) {
+    return damaged(std::string(what) + " at line " + std::to_string(lineno));
+  };
   std::string tag;
   int version = 0;
-  if (!(next() >> tag >> version) || tag != "hexcp-plan" || version != 1) throw bad("unknown format");
+  if (!(next() >> tag >> version) || tag != "hexcp-plan" || version != 1)
+    throw bad("unknown format");
   if (!(next() >> tag >> plan->fingerprint) || tag != "fingerprint") throw bad("no fingerprint");
   {
     std::uint64_t us = 0;
@@ -253,7 +256,8 @@ bool Journal::load(std::vector<std::string>* warnings, bool* rewrite) {
   std::size_t pos = 0;
   for (int lineno = 1; pos < all.size(); ++lineno) {
     const auto nl = all.find('\n', pos);
-    const std::string line = all.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos + 1);
+    const std::string line =
+        all.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos + 1);
     pos = nl == std::string::npos ? all.size() : nl + 1;
     const std::string at = file_ + ":" + std::to_string(lineno);
     SubproblemResult r;
