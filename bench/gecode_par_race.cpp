@@ -60,6 +60,7 @@ template <template <class> class Engine>
 Run solve_once(unsigned threads) {
   Gecode::Search::Options o;
   o.threads = threads;
+  o.clone = false;  // the engine takes the root
   Engine<WeightedSubset> e(new WeightedSubset, o);
   Run r;
   while (WeightedSubset* s = e.next()) {

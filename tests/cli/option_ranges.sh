@@ -5,13 +5,12 @@
 #   bash option_ranges.sh HEXCP SOURCE_DIR
 source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
 
-# refused OPTION VALUE CMD...: exit 2 within 20 s, a message naming --OPTION;
-# memory is capped, so that a wrapped-around count fails fast rather than
-# filling the machine
+# refused OPTION VALUE CMD...: exit 2 within 10 s (a wrapped-around count
+# would fill the memory for longer), and a message naming --OPTION
 refused() {
   local opt="$1" value="$2" rc=0
   shift 2
-  (ulimit -v 4000000; timeout 20 "$hexcp" "$@" "--$opt" "$value" >"$tmp/out" 2>"$tmp/err") || rc=$?
+  timeout 10 "$hexcp" "$@" "--$opt" "$value" >"$tmp/out" 2>"$tmp/err" || rc=$?
   [[ $rc -eq 2 ]] || fail "$* --$opt $value: exit $rc, expected 2: $(head -c 300 "$tmp/err")"
   grep -q -- "--$opt" "$tmp/err" || fail "$* --$opt $value: the message does not name --$opt: $(cat "$tmp/err")"
   [[ "$(wc -l <"$tmp/err")" -le 3 ]] || fail "$* --$opt $value: $(wc -l <"$tmp/err") lines on stderr"
