@@ -339,7 +339,7 @@ struct Options {
   std::string hexcp;
   long mutants = 3000;
   std::uint64_t seed = 13;
-  long spawn_every = 60;
+  long spawn_every = 100;
 };
 
 void fuzz_files(const Seeds& seeds, const Options& o, const fs::path& work, Random& r,
