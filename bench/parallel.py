@@ -3,7 +3,7 @@
 
   bench/parallel.py HEXCP [BOUNDARY] [-H H] [-V V] [--split K] [--repeats R] [--max-threads T]
                     [--mpi-ranks N1,N2,...|none] [--cap SECONDS] [--csv OUT.csv] [--json OUT.json]
-                    [--keep-work-dirs] [--smoke] [-- EXTRA hexcp flags]
+                    [--only KIND,...] [--keep-work-dirs] [--smoke] [-- EXTRA hexcp flags]
 
 Defaults: examples/data/pyramid.mesh -H 200 -V 11 (about a minute single-threaded on a 2-core
 machine), K = 64, R = 3, T = nproc, MPI ranks 2..T+1. Measures `hexcp search BOUNDARY -H H -V V`:
@@ -11,6 +11,8 @@ machine), K = 64, R = 3, T = nproc, MPI ranks 2..T+1. Measures `hexcp search BOU
   split       -t T --split K --parallel threads|processes, T = 2..max: the breadth-first split
               into >= K*T subproblems, solved on T threads of one process or T forked worker
               processes (at T = 1 hexcp runs the plain DFS, so the table shows plain there);
+  gecode      -t T --parallel gecode, T = 2..max: Gecode's work-stealing parallel DFS (the copy
+              with its termination race fixed, search/gecode_par/);
   decomposed  -t T --split K --work-dir DIR [--parallel threads|processes], T = 1..max: the same
               split with a journal (each subproblem replayed from an archived path, its record
               appended to DIR/journal);
@@ -125,6 +127,7 @@ def configurations(a, mpi_ranks):
     c = [("plain T=1", "plain", 1, "")]
     for t in range(2, a.max_threads + 1):
         c += [("split %s T=%d" % (m, t), "split", t, m) for m in ("threads", "processes")]
+        c += [("gecode T=%d" % t, "gecode", t, "gecode")]
     c += [("decomposed T=1", "decomposed", 1, "")]
     for t in range(2, a.max_threads + 1):
         c += [("decomposed %s T=%d" % (m, t), "decomposed", t, m) for m in ("threads", "processes")]
@@ -141,6 +144,8 @@ def run_one(a, kind, k, mode, rep, tmp, mpirun):
         cmd = base + ["-t", "1"] + a.extra
     elif kind == "split":
         cmd = base + ["-t", str(k), "--split", str(a.split), "--parallel", mode] + a.extra
+    elif kind == "gecode":
+        cmd = base + ["-t", str(k), "--parallel", "gecode"] + a.extra
     elif kind == "decomposed":
         work = os.path.join(tmp, "decomposed-%sT%d-r%d" % (mode, k, rep))
         cmd = base + ["-t", str(k), "--split", str(a.split), "--work-dir", work] + \
@@ -294,6 +299,9 @@ def main():
     ap.add_argument("--json", default="", help="default bench/results/parallel-...json; - = none")
     ap.add_argument("--keep-work-dirs", action="store_true",
                     help="keep the work directories (their path is printed)")
+    ap.add_argument("--only", default="",
+                    help="comma-separated kinds to run (plain, split, gecode, decomposed, mpi); "
+                         "default all (plain, the baseline, always runs)")
     ap.add_argument("--smoke", action="store_true")
     a = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
     a.extra = extra
@@ -334,6 +342,9 @@ def main():
         print("NOTE: " + n, flush=True)
 
     configs = configurations(a, ranks)
+    if a.only:
+        kinds = {k.strip() for k in a.only.split(",")} | {"plain"}
+        configs = [c for c in configs if c[1] in kinds]
     runs, bad, ref = [], [], None
     for rep in range(1, a.repeats + 1):
         for (name, kind, k, mode) in configs:
@@ -386,7 +397,8 @@ def main():
         s["speedup_search"] = (plain["time_s"] / s["time_s"]
                                if plain["time_s"] and s["time_s"] else None)
         s["efficiency"] = s["speedup"] / s["workers"] if s["speedup"] else None
-    # Overheads: decomposed against plain/split at the same T; MPI against decomposed at T = N-1.
+    # Overheads: decomposed against plain/split at the same T; Gecode's work stealing against the
+    # split in processes (the default) at the same T; MPI against decomposed at T = N-1.
     by = {(s["kind"], s["workers"], s["mode"]): s for s in summary}
     for s in summary:
         other = None
@@ -395,6 +407,8 @@ def main():
                 by.get(("split", s["workers"], s["mode"]))
         elif s["kind"] == "split":
             other = by.get(("split", s["workers"], "threads")) if s["mode"] == "processes" else None
+        elif s["kind"] == "gecode":
+            other = by.get(("split", s["workers"], "processes"))  # the default engine
         elif s["kind"] == "mpi":
             other = by.get(("decomposed", s["workers"], "processes")) or \
                 by.get(("decomposed", s["workers"], ""))
