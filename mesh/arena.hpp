@@ -4,7 +4,7 @@
 // Gecode space, so its arrays are allocated in the space's own memory (a
 // bump allocator, freed with the space); the mesh core itself knows nothing
 // of Gecode and asks an Arena for memory. HeapArena is the plain-C++ one
-// (tests, tools).
+// (tests, tools), which frees what is left when it goes.
 //
 // Store<T> is a growable array of trivially copyable T in an arena: its
 // copy takes only the used part plus the room asked for, so the cost of
@@ -17,6 +17,7 @@
 #include <cstring>
 #include <new>
 #include <type_traits>
+#include <unordered_set>
 
 namespace hexcp {
 
@@ -27,15 +28,29 @@ class Arena {
   virtual void release(void* p, std::size_t bytes) = 0;
 };
 
-/// malloc and free (the memory is released by whoever owns the state).
+/// malloc and free; what is still allocated when the arena goes (a state's
+/// arrays: the mesh core has no destructors) is freed with it.
 class HeapArena : public Arena {
  public:
+  HeapArena() = default;
+  HeapArena(const HeapArena&) = delete;
+  HeapArena& operator=(const HeapArena&) = delete;
+  ~HeapArena() override {
+    for (void* p : live_) std::free(p);
+  }
   void* allocate(std::size_t bytes) override {
     void* p = std::malloc(bytes ? bytes : 1);
     if (!p) throw std::bad_alloc();
+    live_.insert(p);
     return p;
   }
-  void release(void* p, std::size_t) override { std::free(p); }
+  void release(void* p, std::size_t) override {
+    live_.erase(p);
+    std::free(p);
+  }
+
+ private:
+  std::unordered_set<void*> live_;
 };
 
 template <class T>

@@ -20,8 +20,13 @@ constexpr int words_for(int n) { return (n + 63) / 64; }
 inline bool test(const Word* row, int b) { return (row[b >> 6] >> (b & 63)) & 1u; }
 inline void set(Word* row, int b) { row[b >> 6] |= Word(1) << (b & 63); }
 inline void reset(Word* row, int b) { row[b >> 6] &= ~(Word(1) << (b & 63)); }
-inline void clear(Word* row, int w) { std::memset(row, 0, sizeof(Word) * w); }
-inline void copy(Word* dst, const Word* src, int w) { std::memcpy(dst, src, sizeof(Word) * w); }
+// memset/memcpy with a null pointer is undefined even for 0 words (an empty row may be null).
+inline void clear(Word* row, int w) {
+  if (w > 0) std::memset(row, 0, sizeof(Word) * w);
+}
+inline void copy(Word* dst, const Word* src, int w) {
+  if (w > 0) std::memcpy(dst, src, sizeof(Word) * w);
+}
 inline void or_into(Word* dst, const Word* src, int w) {
   for (int i = 0; i < w; ++i) dst[i] |= src[i];
 }

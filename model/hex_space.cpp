@@ -47,15 +47,10 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     glued(m, g, forb);
     prop::HexVars x(8);
     for (int i = 0; i < 4; ++i) x[i] = IntVar(home, g[i], g[i]);
-    for (int j = 0; j < 4; ++j) {
-      x[4 + j] = IntVar(home, 0, limit - 1);
-      prop::BitRanges it(forb + static_cast<std::size_t>(j) * w, limit);
-      if (me_failed(Int::IntView(x[4 + j]).minus_r(home, it, false))) {
-        home.fail();
-        return x;
-      }
-    }
-    post(home, x, s, k);
+    for (int j = 0; j < 4; ++j) x[4 + j] = IntVar(home, 0, limit - 1);
+    post(home, x, s, k);  // before pruning: see prop::prune_row
+    for (int j = 0; j < 4 && !home.failed(); ++j)
+      if (me_failed(prop::prune_row(home, x[4 + j], forb + static_cast<std::size_t>(j) * w, limit))) home.fail();
     return x;
   }
 

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <stdexcept>
+
+#include <gecode/int.hh>
 
 #include "mesh/pair_bits.hpp"
 
@@ -42,5 +45,17 @@ class BitRanges {
   int n_;
   int lo_ = 0, hi_ = -1;
 };
+
+/// Removes the labels whose bit is set in `forbidden` (a row of n bits) from
+/// x. x must have a subscriber: in Gecode 6.2 pruning a variable that no
+/// propagator subscribes to yet decrements a null pointer in
+/// VarImp::schedule (undefined behaviour, reported by UBSan), so a new
+/// hexahedron's variables are pruned after its rules are posted.
+inline Gecode::ModEvent prune_row(Gecode::Space& home, Gecode::Int::IntView x, const bits::Word* forbidden, int n) {
+  BitRanges it(forbidden, n);
+  if (!it()) return Gecode::Int::ME_INT_NONE;
+  if (x.degree() == 0) throw std::logic_error("hexcp: pruning a variable no propagator subscribes to");
+  return x.minus_r(home, it, false);
+}
 
 }  // namespace hexcp::prop

@@ -21,6 +21,22 @@ namespace hexcp::test {
 using GluedFn = std::function<void(const PartialMesh&, const prop::Glued&, prop::GluedRows)>;
 using PostFn = std::function<Gecode::ExecStatus(Gecode::Space&, const prop::HexVars&, const prop::MeshStateHandle&, int)>;
 
+/// A propagator that only subscribes to the free vertices and never prunes:
+/// a rule alone may not subscribe to them (it runs once, or reads only the
+/// glued quad), and Gecode 6.2 must not prune a variable without
+/// subscribers (see prop::prune_row).
+class Subscribed : public Gecode::NaryPropagator<Gecode::Int::IntView, Gecode::Int::PC_INT_VAL> {
+ public:
+  Subscribed(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& x) : NaryPropagator(home, x) {}
+  Subscribed(Gecode::Space& home, Subscribed& p) : NaryPropagator(home, p) {}
+  static void post(Gecode::Home home, const Gecode::IntVarArgs& v) {
+    Gecode::ViewArray<Gecode::Int::IntView> x(home, v);
+    (void)new (home) Subscribed(home, x);
+  }
+  Gecode::Propagator* copy(Gecode::Space& home) override { return new (home) Subscribed(home, *this); }
+  Gecode::ExecStatus propagate(Gecode::Space&, const Gecode::ModEventDelta&) override { return Gecode::ES_FIX; }
+};
+
 class RuleSpace : public Gecode::Space {
  public:
   prop::MeshStateHandle state;
@@ -51,16 +67,13 @@ class RuleSpace : public Gecode::Space {
     if (glued) glued(m, g, forb);
     Gecode::IntVarArgs v(8);
     for (int i = 0; i < 4; ++i) v[i] = Gecode::IntVar(*this, g[i], g[i]);
-    for (int j = 0; j < 4; ++j) {
-      v[4 + j] = Gecode::IntVar(*this, 0, limit - 1);
-      prop::BitRanges it(forb + static_cast<std::size_t>(j) * w, limit);
-      if (Gecode::me_failed(Gecode::Int::IntView(v[4 + j]).minus_r(*this, it, false))) {
-        fail();
-        return false;
-      }
-    }
+    for (int j = 0; j < 4; ++j) v[4 + j] = Gecode::IntVar(*this, 0, limit - 1);
     x = Gecode::IntVarArray(*this, v);
+    Subscribed::post(*this, Gecode::IntVarArgs(v.slice(4)));
     if (post(*this, v, state, m.num_hexes()) == Gecode::ES_FAILED) fail();
+    // After posting, as the model does (see prop::prune_row).
+    for (int j = 0; j < 4 && !failed(); ++j)
+      if (Gecode::me_failed(prop::prune_row(*this, v[4 + j], forb + static_cast<std::size_t>(j) * w, limit))) fail();
     return status() != Gecode::SS_FAILED;
   }
 

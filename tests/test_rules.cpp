@@ -372,15 +372,15 @@ const std::vector<std::string> domain_rules{"EdgeDiagonalDisjoint", "DistinctVer
 
 TEST_CASE("rules: each rule alone removes only labels no valid completion uses (cube, 2x1x1)") {
   std::map<std::string, Effect> effects;
-  run_instance("cube.mesh", 7, 3, 1, sanitized ? 10 : 60, effects);
-  run_instance("block_2x1x1.mesh", 6, 3, 2, sanitized ? 10 : 60, effects);
+  run_instance("cube.mesh", 7, 3, 1, 60, effects);
+  run_instance("block_2x1x1.mesh", 6, 3, 2, 60, effects);
   require_effects(effects, domain_rules);
 }
 
 TEST_CASE("rules: each rule alone removes only labels no valid completion uses (3x1x1, 2x2x1)") {
   std::map<std::string, Effect> effects;
-  run_instance("block_3x1x1.mesh", 8, 4, 3, sanitized ? 10 : 60, effects);
-  run_instance("block_2x2x1.mesh", 8, 2, 4, sanitized ? 10 : 60, effects);
+  run_instance("block_3x1x1.mesh", 8, 4, 3, 60, effects);
+  run_instance("block_2x2x1.mesh", 8, 2, 4, 60, effects);
   require_effects(effects, domain_rules);
 }
 
@@ -388,19 +388,19 @@ TEST_CASE("rules: each rule alone removes only labels no valid completion uses (
   // The hexahedron limit, the front bound and the look-ahead bite where the
   // limits leave little room: few hexahedra, few or no interior labels.
   std::map<std::string, Effect> effects;
-  run_instance("block_2x1x1.mesh", 2, 0, 5, sanitized ? 10 : 40, effects);
-  run_instance("block_3x1x1.mesh", 3, 0, 6, sanitized ? 10 : 40, effects);
-  run_instance("block_2x2x1.mesh", 4, 0, 7, sanitized ? 10 : 40, effects);
-  run_instance("block_3x1x1.mesh", 5, 1, 8, sanitized ? 10 : 40, effects);
-  run_instance("cube.mesh", 3, 2, 9, sanitized ? 10 : 40, effects);
+  run_instance("block_2x1x1.mesh", 2, 0, 5, 40, effects);
+  run_instance("block_3x1x1.mesh", 3, 0, 6, 40, effects);
+  run_instance("block_2x2x1.mesh", 4, 0, 7, 40, effects);
+  run_instance("block_3x1x1.mesh", 5, 1, 8, 40, effects);
+  run_instance("cube.mesh", 3, 2, 9, 40, effects);
   require_effects(effects, {"FrontBound"});
 }
 
 TEST_CASE("rules: each rule alone removes only labels no valid completion uses (random walks of the model)") {
   // Partial meshes that need not complete: where the look-ahead bites.
   std::map<std::string, Effect> effects;
-  run_instance("block_2x2x1.mesh", 6, 1, 10, sanitized ? 20 : 100, effects, true);
-  run_instance("block_2x2x1.mesh", 5, 2, 11, sanitized ? 20 : 100, effects, true);
-  run_instance("block_3x1x1.mesh", 5, 1, 12, sanitized ? 20 : 100, effects, true);
+  run_instance("block_2x2x1.mesh", 6, 1, 10, 100, effects, true);
+  run_instance("block_2x2x1.mesh", 5, 2, 11, 100, effects, true);
+  run_instance("block_3x1x1.mesh", 5, 1, 12, 100, effects, true);
   require_effects(effects, {"FrontLookahead", "FrontBound", "EdgeDiagonalDisjoint", "FaceMatch"});
 }
