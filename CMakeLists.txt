@@ -30,7 +30,7 @@ if(HEXCP_SANITIZE)
 endif()
 
 # The layers, each a library that depends only on those below it:
-#   mesh  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+#   mesh  <-  symmetry (plain)  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
 # Regina (Debian: regina-normal-dev) decides whether a mesh is a ball; without
 # it the build still works and says it cannot decide.
 option(HEXCP_REGINA "Use Regina to recognise 3-balls, if found" ON)
@@ -62,9 +62,19 @@ if(HEXCP_HAVE_REGINA)
   target_link_libraries(hexcp_mesh PRIVATE ${REGINA_ENGINE_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 endif()
 
+# symmetry/ without Gecode (automorphisms, isomorphism, canonical codes and
+# forms): its own library, under the rules and the shelling engine.
+set(HEXCP_SYMMETRY_PLAIN symmetry/quad_graph.cpp symmetry/automorphisms.cpp
+    symmetry/canonical_code.cpp symmetry/mesh_class.cpp)
+add_library(hexcp_symmetry STATIC ${HEXCP_SYMMETRY_PLAIN})
+target_link_libraries(hexcp_symmetry PUBLIC hexcp_mesh)
+
 file(GLOB HEXCP_RULES_SOURCES CONFIGURE_DEPENDS propagators/*.cpp branchers/*.cpp symmetry/*.cpp)
+foreach(src IN LISTS HEXCP_SYMMETRY_PLAIN)
+  list(REMOVE_ITEM HEXCP_RULES_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+endforeach()
 add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
-target_link_libraries(hexcp_rules PUBLIC hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
+target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
 
 file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
