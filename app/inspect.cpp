@@ -10,6 +10,7 @@
 #include "mesh/io.hpp"
 #include "mesh/problem.hpp"
 #include "mesh/quad_mesh.hpp"
+#include "mesh/links.hpp"
 #include "mesh/topology.hpp"
 #include "model/hex_space.hpp"
 
@@ -190,6 +191,7 @@ void print_info_text(const std::string& file, const QuadMesh& m, const Problem& 
 /// What `hexcp check` found in one solution file.
 struct CheckedSolution {
   HexMeshReport mesh;
+  PinchReport pinches;  ///< of a mesh that passes check_hex_mesh
   TopologyReport topology;
   BallAnswer ball = BallAnswer::Unknown;
   std::string read_error;  ///< the file could not be read (nothing else is set)
@@ -204,6 +206,7 @@ CheckedSolution check_solution(const QuadMesh& b, const std::string& file, bool 
     MeshData d = read_mesh(file);
     const int nv = static_cast<int>(d.points.size());
     c.mesh = check_hex_mesh(b, d.hexes, nv);
+    if (c.mesh.valid) c.pinches = find_pinches(d.hexes, b.num_vertices());
     if (topology) c.topology = check_topology(b.quads(), d.hexes, nv);
     // A 3-ball? Only meaningful for a valid mesh (shelling, then Regina).
     if (topology && c.mesh.valid)
@@ -211,7 +214,8 @@ CheckedSolution check_solution(const QuadMesh& b, const std::string& file, bool 
   } catch (const InputError& e) {
     c.read_error = e.what();
   }
-  c.valid = c.read_error.empty() && c.mesh.valid;
+  // A pinched "mesh" is no mesh of a domain in R^3 (mesh/links.hpp).
+  c.valid = c.read_error.empty() && c.mesh.valid && !c.pinches.pinched();
   // On a boundary of balls both invariants are necessary: a mesh that
   // fails one is a mesh of another 3-manifold.
   const TopologyReport& t = c.topology;
@@ -238,6 +242,39 @@ std::string topology_line(const CheckedSolution& c, bool balls) {
   return l;
 }
 
+std::vector<long> one_based(const std::vector<int>& v) {
+  std::vector<long> out;
+  for (int x : v) out.push_back(x + 1);
+  return out;
+}
+
+/// Edges as a JSON list of pairs of 1-based vertex numbers.
+std::string one_based_edges(const std::vector<std::array<int, 2>>& e) {
+  std::string out = "[";
+  for (auto [a, b] : e) out += (out.size() > 1 ? ",[" : "[") + std::to_string(a + 1) + "," + std::to_string(b + 1) + "]";
+  return out + "]";
+}
+
+/// "pinched at vertices 4 8 and edges 4-8 (not a manifold: ...)", 1-based as in the file.
+std::string pinch_line(const PinchReport& p) {
+  std::string l = "pinched (two groups of hexahedra meet only at a vertex or along an edge) at";
+  if (!p.vertices.empty()) {
+    l += p.vertices.size() == 1 ? " vertex" : " vertices";
+    for (int v : p.vertices) l += " " + std::to_string(v + 1);
+  }
+  if (!p.edges.empty()) {
+    l += std::string(p.vertices.empty() ? "" : " and") + (p.edges.size() == 1 ? " edge" : " edges");
+    for (auto [a, b] : p.edges) l += " " + std::to_string(a + 1) + "-" + std::to_string(b + 1);
+  }
+  return l;
+}
+
+std::vector<std::string> failures_of(const CheckedSolution& c) {
+  std::vector<std::string> f = c.mesh.failures;
+  if (c.pinches.pinched()) f.push_back(pinch_line(c.pinches));
+  return f;
+}
+
 void print_check_json(const std::string& file, const CheckedSolution& c, bool topology) {
   Json j;
   j.str("file", file).boolean("valid", c.valid);
@@ -252,7 +289,10 @@ void print_check_json(const std::string& file, const CheckedSolution& c, bool to
         .num("faces", r.faces)
         .num("euler", r.euler)
         .boolean("mirrored", r.mirrored)
-        .strs("failures", r.failures);
+        .boolean("pinched", c.pinches.pinched())
+        .nums("pinched_vertices", one_based(c.pinches.vertices))
+        .raw("pinched_edges", one_based_edges(c.pinches.edges))
+        .strs("failures", failures_of(c));
     if (topology)
       j.boolean("bipartite", c.topology.bipartite)
           .boolean("even_2cycles", c.topology.even_2cycles)
@@ -272,7 +312,9 @@ void print_check_text(const std::string& s, const CheckedSolution& c, bool topol
     std::cerr << "hexcp check: " << c.read_error << "\n";
     return;
   }
-  if (c.valid) {
+  if (r.valid && c.pinches.pinched()) {
+    std::cout << s << ": INVALID: " << pinch_line(c.pinches) << "\n";
+  } else if (c.valid) {
     std::cout << s << ": valid: " << r.hexes << (r.hexes == 1 ? " hexahedron, " : " hexahedra, ")
               << r.interior_vertices
               << (r.interior_vertices == 1 ? " interior vertex" : " interior vertices")

@@ -14,6 +14,7 @@
 #include "app/search_options.hpp"
 #include "mesh/error.hpp"
 #include "mesh/io.hpp"
+#include "mesh/links.hpp"
 #include "search/work_dir.hpp"
 
 namespace hexcp::app {
@@ -135,6 +136,7 @@ class SearchCommand {
   po::variables_map vm_;
   std::string file_, out_dir_, work_dir_;
   int max_hexes_ = -1, max_interior_ = -1;
+  std::uint64_t seen_ = 0, pinched_ = 0;  ///< meshes this process saw, and the pinched ones (mesh/links.hpp)
   long long limit_ = 0;
   bool json_ = false, quiet_ = false, mpi_ = false, worker_ = false, vtk_ = false;
   ModelOptions mo_;
@@ -296,6 +298,9 @@ int SearchCommand::create_or_resume_job() {
 /// Writes each solution to DIR/solution-NNNNNN.mesh (and .vtk) as it is found.
 SolutionCallback SearchCommand::solution_writer() {
   return [this](std::uint64_t i, const std::vector<Hex>& hexes, int interior) {
+    ++seen_;
+    const bool pinched = find_pinches(hexes, pb_->nb()).pinched();
+    pinched_ += pinched;
     if (out_dir_.empty()) return true;
     try {
       std::string quality;
@@ -306,7 +311,7 @@ SolutionCallback SearchCommand::solution_writer() {
       if (!quiet_ && !json_)
         std::cerr << "solution " << i << ": " << plural(hexes.size(), "hexahedron", "hexahedra")
                   << ", " << plural(interior, "interior vertex", "interior vertices") << " -> "
-                  << path.string() << " (" << quality << ")\n";
+                  << path.string() << " (" << quality << (pinched ? "; PINCHED" : "") << ")\n";
     } catch (const std::exception& e) {
       write_error_ = e.what();
       return false;
@@ -365,6 +370,10 @@ void SearchCommand::report_text(const SearchStats& st) {
       human << "  hexcp search --resume " << work_dir_ << " finishes the search\n";
   }
   human << geometry_.summary();
+  if (pinched_)
+    human << "  pinched: " << pinched_ << " of the " << plural(seen_, "mesh", "meshes")
+          << " reported here (two groups of hexahedra meet only at a vertex or along an edge; "
+             "the manifold rule is off)\n";
   if (st.min_hexes_found >= 0)
     human << "  smallest found: " << plural(st.min_hexes_found, "hexahedron", "hexahedra") << ", "
           << plural(st.min_interior_vertices_found, "interior vertex", "interior vertices") << "\n";
@@ -397,6 +406,8 @@ void SearchCommand::report_json(const SearchStats& st) const {
       .str("work_dir", work_dir_)
       .strs("warnings", st.warnings)
       .raw("quality", geometry_.json())
+      .unum("pinched", pinched_)
+      .unum("pinched_checked", seen_)
       .unum("state_copies", st.state_copies)
       .real("state_bytes_per_copy", st.state_bytes_per_copy)
       .boolean("interrupted", st.interrupted);

@@ -75,6 +75,7 @@ void add_rule_options(po::options_description& desc) {
       "no-front-bound", "only the limit H: do not prune when the hexahedra left cannot close the front")(
       "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "no-label-bound", "labels nb + V instead of nb + min(V, 4 (H - 1)) (to measure the bound)")(
+      "no-manifold", "allow pinched vertices and edges (meshes of pseudo-manifolds too)")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
       "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
@@ -121,6 +122,7 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   mo->front_bound = vm.count("no-front-bound") == 0;
   mo->front_lookahead = vm.count("no-front-lookahead") == 0;
   mo->label_bound = vm.count("no-label-bound") == 0;
+  mo->manifold = vm.count("no-manifold") == 0;
   mo->gecode_distinct = vm.count("gecode-distinct") > 0;
   for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
                              std::tuple{"homology", "no-homology", &mo->homology}}) {

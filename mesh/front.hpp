@@ -58,6 +58,8 @@ class Front {
   /// The open record with diagonal (a, c), or -1; *rot is then the index of
   /// a in its cycle (c is at rot + 2).
   int find(int a, int c, int* rot = nullptr) const;
+  /// Whether an open quad has label a as a corner.
+  bool touches(int a) const { return a < head_.size() && head_[a] >= 0; }
   /// Calls f(record, index of a) for every open quad around label a.
   template <class F>
   void for_each_around(int a, F&& f) const {

@@ -55,6 +55,11 @@ class PairRelations {
     const bool x = bits::test(not_edge(a), b), y = bits::test(not_face_diagonal(a), b);
     return r == E ? (y && !x) : r == DQ ? (x && !y) : (x && y);
   }
+  /// ORs E(v) into out.
+  void edges_into(bits::Word* out, int v) const {
+    const bits::Word *x = not_edge(v), *y = not_face_diagonal(v);
+    for (int i = 0; i < w_; ++i) out[i] |= y[i] & ~x[i];
+  }
   /// ORs D_Q(v) into out.
   void quad_diagonals_into(bits::Word* out, int v) const {
     const bits::Word *x = not_edge(v), *y = not_face_diagonal(v);

@@ -14,6 +14,7 @@
 #include "propagators/forbidden_edges.hpp"
 #include "propagators/front_bound.hpp"
 #include "propagators/front_lookahead.hpp"
+#include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
 #include "symmetry/interior_precedence.hpp"
 
@@ -59,6 +60,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     if (!r_.gecode_distinct) prop::DistinctVertices::glued(m, g, forb);
     prop::EdgeDiagonalDisjoint::glued(m, g, forb);
     prop::FaceMatch::glued(m, g, forb);
+    if (r_.manifold) prop::Manifold::glued(m, g, forb);
     if (r_.bipartite) prop::Bipartite::glued(m, g, forb);
   }
 
@@ -74,6 +76,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     GECODE_ES_FAIL(FaceMatch::post(home, x, s, k));
     GECODE_ES_FAIL(FrontBound::post(home, x, s, k, pb_.slots(), r_.front_bound));
     if (r_.front_lookahead) GECODE_ES_FAIL(FrontLookahead::post(home, x, s, k));
+    if (r_.manifold) GECODE_ES_FAIL(Manifold::post(home, x, s, k));
     if (r_.bipartite) GECODE_ES_FAIL(Bipartite::post(home, x, s, k));
     if (r_.homology) GECODE_ES_FAIL(Z2Homology::post(home, x, s, k));
     if (r_.precedence == Precedence::Propagator) GECODE_ES_FAIL(sym::InteriorPrecedence::post(home, x, s, k));
@@ -93,6 +96,7 @@ std::vector<std::string> RuleSet::names() const {
   if (label_bound) r.push_back("label-bound");
   if (front_bound) r.push_back("front-bound");
   if (front_lookahead) r.push_back("front-lookahead");
+  if (manifold) r.push_back("manifold");
   if (const char* p = precedence_name(precedence)) r.push_back(p);
   if (gecode_distinct) r.push_back("gecode-distinct");
   if (bipartite) r.push_back("bipartite");
@@ -110,6 +114,7 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.forbidden_edges = !opt.forbidden_edges.empty();
   r.front_bound = opt.front_bound;
   r.front_lookahead = opt.front_lookahead;
+  r.manifold = opt.manifold;
   r.precedence = opt.precedence;
   r.gecode_distinct = opt.gecode_distinct;
   r.label_bound = opt.label_bound;

@@ -39,6 +39,9 @@ struct ModelOptions {
   bool front_bound = true;
   /// Fail when a front quad has a free vertex without candidates.
   bool front_lookahead = true;
+  /// No pinched vertex or edge (propagators/manifold.hpp); off: meshes of
+  /// pseudo-manifolds too (--no-manifold).
+  bool manifold = true;
   Precedence precedence = Precedence::Builtin;
   /// Vertex distinctness within a hexahedron with Gecode's distinct()
   /// (IPL_VAL) instead of DistinctVertices: the same pruning, kept to
@@ -64,6 +67,7 @@ struct ModelOptions {
 struct RuleSet {
   bool front_bound = true;
   bool front_lookahead = true;
+  bool manifold = true;
   Precedence precedence = Precedence::Builtin;
   bool gecode_distinct = false;
   bool bipartite = false;

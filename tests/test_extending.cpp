@@ -25,12 +25,13 @@ TEST_CASE("extending: ForbiddenEdges removes exactly the meshes with a forbidden
                                  std::to_string(b + 1);
     INFO(instance);
     const Problem pb(boundary(name), Limits{h, v});
-    const Found all = search(pb);
+    ModelOptions mo;
+    mo.manifold = false;  // the pinched meshes too: enough of them for each forbidden edge to bite
+    const Found all = search(pb, mo);
     REQUIRE(all.stats.complete);
     std::set<Canon> expected;
     for (const auto& m : all.meshes)
       if (!has_edge(m, a, b)) expected.insert(canonical(m, pb.nb()));
-    ModelOptions mo;
     mo.forbidden_edges = {{a, b}};
     const Found some = search(pb, mo, 2);
     CHECK(some.stats.complete);

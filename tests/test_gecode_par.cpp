@@ -11,8 +11,10 @@ using namespace hexcp;
 using namespace hexcp::test;
 
 TEST_CASE("gecode_par: the fixed work-stealing engine finds every mesh at 8 threads, run after run") {
-  const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});  // 100 meshes
-  const Found ref = search(pb);
+  const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});  // 100 meshes, 96 of them pinched
+  ModelOptions mo;
+  mo.manifold = false;
+  const Found ref = search(pb, mo);
   REQUIRE(ref.stats.complete);
   REQUIRE(ref.stats.solutions == 100);
   const int runs = sanitized ? 4 : 25;
@@ -21,7 +23,7 @@ TEST_CASE("gecode_par: the fixed work-stealing engine finds every mesh at 8 thre
     SearchOptions so;
     so.threads = 8;
     so.parallel = ParallelMode::GecodeStealing;
-    const Found f = search_with(pb, {}, so);
+    const Found f = search_with(pb, mo, so);
     CHECK(f.stats.engine == "gecode");
     CHECK(f.stats.complete);
     CHECK(f.stats.solutions == ref.stats.solutions);

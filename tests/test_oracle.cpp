@@ -59,8 +59,10 @@ std::string difference(const std::set<MeshKey>& model, const std::set<MeshKey>& 
   return s.str();
 }
 
-ModelOptions rules(Switch bipartite, Switch homology, bool bound = true, bool lookahead = true) {
+ModelOptions rules(Switch bipartite, Switch homology, bool bound = true, bool lookahead = true,
+                   bool manifold = false) {
   ModelOptions mo;
+  mo.manifold = manifold;
   mo.bipartite = bipartite;
   mo.homology = homology;
   mo.front_bound = bound;
@@ -103,7 +105,7 @@ std::string compare_with_model(const Instance& x) {
   const std::set<MeshKey> all = o.meshes();
   const double oracle_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::set<MeshKey> bipartite, even, both;
+  std::set<MeshKey> bipartite, even, both, unpinched, all_rules;
   size_t pinched = 0, pinched_both = 0;
   for (const MeshKey& m : all) {
     const bool b = oracle::vertex_graph_bipartite(m), e = oracle::every_2cycle_even(m);
@@ -117,6 +119,8 @@ std::string compare_with_model(const Instance& x) {
     if (b && e) both.insert(m);
     pinched += p;
     pinched_both += p && b && e;
+    if (!p) unpinched.insert(m);
+    if (!p && b && e) all_rules.insert(m);
   }
   const auto t1 = std::chrono::steady_clock::now();
   const Problem pb(x.boundary, Limits{x.h, x.v});
@@ -136,14 +140,19 @@ std::string compare_with_model(const Instance& x) {
   CHECK_MESSAGE(with_homology == even, "homology on: " << difference(with_homology, even));
   const auto with_both = model_meshes(pb, rules(Switch::On, Switch::On));
   CHECK_MESSAGE(with_both == both, "both on: " << difference(with_both, both));
+  // The manifold rule keeps exactly the meshes the oracle's link check calls unpinched.
+  const auto with_manifold = model_meshes(pb, rules(Switch::Off, Switch::Off, true, true, true));
+  CHECK_MESSAGE(with_manifold == unpinched, "manifold on: " << difference(with_manifold, unpinched));
+  const auto with_all = model_meshes(pb, rules(Switch::On, Switch::On, true, true, true));
+  CHECK_MESSAGE(with_all == all_rules, "all rules on: " << difference(with_all, all_rules));
   const double model_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   std::ostringstream s;
   s << x.name << " H<=" << x.h << " V<=" << x.v << ": " << all.size() << " meshes (model "
     << model_count << "), bipartite " << bipartite.size() << ", even 2-cycles " << even.size()
-    << ", both " << both.size() << "; pinched " << pinched
+    << ", both " << both.size() << "; pinched " << pinched << " (unpinched " << unpinched.size() << ")"
     << " (of those with both invariants: " << pinched_both << "); oracle " << oracle_s
-    << " s, 7 searches " << model_s << " s";
+    << " s, 9 searches " << model_s << " s";
   return s.str();
 }
 

@@ -31,6 +31,7 @@
 #include "propagators/face_match.hpp"
 #include "propagators/front_bound.hpp"
 #include "propagators/front_lookahead.hpp"
+#include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
 #include "model_util.hpp"
 #include "rule_space.hpp"
@@ -48,12 +49,12 @@ struct Scenario {
 };
 
 /// What the completions use at each position: over all of them, over the
-/// bipartite ones, over those with even 2-cycles.
+/// bipartite ones, over those with even 2-cycles, over the unpinched ones.
 struct Support {
-  std::array<std::set<int>, 8> any, bipartite, even;
+  std::array<std::set<int>, 8> any, bipartite, even, unpinched;
 };
 
-enum class Invariant { None, Bipartite, Even };
+enum class Invariant { None, Bipartite, Even, Unpinched };
 
 Support support_of(const oracle::Oracle& o, const Scenario& sc) {
   oracle::PartialHex slot = oracle::free_hex;
@@ -62,10 +63,12 @@ Support support_of(const oracle::Oracle& o, const Scenario& sc) {
   Support s;
   o.for_each_slot_completion(sc.placed, slot, [&](const oracle::Mesh& m, const Hex& t) {
     const bool bip = oracle::vertex_graph_bipartite(m), even = oracle::every_2cycle_even(m);
+    const bool manifold = !oracle::pinches(m, o.nb()).pinched();
     for (int j = 0; j < 8; ++j) {
       s.any[j].insert(t[j]);
       if (bip) s.bipartite[j].insert(t[j]);
       if (even) s.even[j].insert(t[j]);
+      if (manifold) s.unpinched[j].insert(t[j]);
     }
     return true;
   });
@@ -114,7 +117,9 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
   std::vector<Scenario> out;
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 20 * count; ++attempt) {
     NullSink sink;
-    HexSpace space(pb, ModelOptions{}, sink);
+    ModelOptions walk;
+    walk.manifold = false;  // pinched partial meshes too: more dead ends for the look-ahead
+    HexSpace space(pb, walk, sink);
     Scenario sc;
     const int steps = 1 + static_cast<int>(rng() % std::max(1, pb.slots() - 1));
     for (int step = 0; step < steps && space.status() != Gecode::SS_FAILED; ++step) {
@@ -174,9 +179,10 @@ void check_rule(const Rule& rule, const Problem& pb, const Scenario& sc, const S
   for (const Hex& h : sc.placed) REQUIRE(s.fold(h));
   bool alive = s.glue(sc.g, rule.glued, rule.post);
   for (auto [i, v] : sc.fixes) alive = alive && s.fix(i, v);
-  const auto& support = rule.invariant == Invariant::None       ? sup.any
-                        : rule.invariant == Invariant::Bipartite ? sup.bipartite
-                                                                 : sup.even;
+  const auto& support = rule.invariant == Invariant::None        ? sup.any
+                        : rule.invariant == Invariant::Bipartite  ? sup.bipartite
+                        : rule.invariant == Invariant::Unpinched ? sup.unpinched
+                                                                  : sup.even;
   if (!alive) {
     // Failing is sound only if nothing completes.
     for (const auto& js : support) CHECK(js.empty());
@@ -297,6 +303,23 @@ void lookahead_claims(const RuleSpace& s, const Problem&) {
     if (r != glued && m.front().is_open(r)) CHECK(glue_score(m, r).fewest > 0);
 }
 
+void manifold_claims(const RuleSpace& s, const Problem& pb) {
+  // No free vertex at a closed label; no edge along a closed edge.
+  const PartialMesh& m = s.mesh();
+  bits::Word closed[bits::words_for(Problem::max_labels)];
+  bits::clear(closed, pb.words());
+  prop::Manifold::closed_labels(m, closed);
+  for (int j = 4; j < 8; ++j)
+    for (int v : s.dom(j)) CHECK_FALSE(bits::test(closed, v));
+  for (auto [a, b] : cube::edges)
+    for (auto [i, j] : {std::pair{a, b}, std::pair{b, a}}) {
+      if (!s.x[i].assigned() || s.x[j].assigned()) continue;
+      bits::clear(closed, pb.words());
+      prop::Manifold::closed_edges(m, s.x[i].val(), closed);
+      for (int v : s.dom(j)) CHECK_FALSE(bits::test(closed, v));
+    }
+}
+
 template <class R>
 PostFn poster() {
   return [](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
@@ -325,6 +348,8 @@ std::vector<Rule> rules(const Problem& pb) {
       {"Bipartite", prop::Bipartite::glued, poster<prop::Bipartite>(), Invariant::Bipartite, colours,
        bipartite_claims},
       {"Z2Homology", nullptr, poster<prop::Z2Homology>(), Invariant::Even, cycles, homology_claims},
+      {"Manifold", prop::Manifold::glued, poster<prop::Manifold>(), Invariant::Unpinched, plain,
+       manifold_claims},
   };
 }
 
@@ -366,7 +391,7 @@ void require_effects(const std::map<std::string, Effect>& effects, const std::ve
 }
 
 const std::vector<std::string> domain_rules{"EdgeDiagonalDisjoint", "DistinctVertices", "FaceMatch", "Bipartite",
-                                            "Z2Homology"};
+                                            "Z2Homology", "Manifold"};
 
 }  // namespace
 

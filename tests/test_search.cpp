@@ -240,13 +240,15 @@ TEST_CASE("search: a boundary with an odd number of quads has no mesh, at once")
 TEST_CASE("search: a solution limit with several threads stops at the limit") {
   // With a limit the split search keeps subproblem spaces in memory and
   // counts solutions as they come (whole-subproblem reports would overshoot).
-  const Problem pb = problem("block_3x1x1.mesh", 12, 6);  // 100 meshes
+  const Problem pb = problem("block_3x1x1.mesh", 12, 6);  // 100 meshes, 96 pinched
+  ModelOptions mo;
+  mo.manifold = false;
   for (auto mode : {ParallelMode::Processes, ParallelMode::Split}) {
     SearchOptions so;
     so.threads = 2;
     so.parallel = mode;
     so.limit = 7;
-    const Found f = search_with(pb, {}, so);
+    const Found f = search_with(pb, mo, so);
     CHECK(f.stats.solutions == 7);
     CHECK(f.meshes.size() == 7);
     CHECK_FALSE(f.stats.complete);

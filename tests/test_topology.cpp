@@ -62,8 +62,10 @@ QuadMesh two_cubes() {
   return QuadMesh::from_data(d);
 }
 
+/// The manifold rule off: the pinched meshes hold most of the odd ones.
 ModelOptions rules(Switch bip, Switch hom) {
   ModelOptions mo;
+  mo.manifold = false;
   mo.bipartite = bip;
   mo.homology = hom;
   return mo;
@@ -497,7 +499,9 @@ TEST_CASE("topology rules: every mesh they remove fails a check, and only those"
     const Outcome no_hom = run(pb, Switch::On, Switch::Off);
     const Outcome off = run(pb, Switch::Off, Switch::Off);
     // Auto is On on balls: the default search finds the same meshes.
-    CHECK(test::search(pb).stats.solutions == on.count);
+    ModelOptions plain;
+    plain.manifold = false;
+    CHECK(test::search(pb, plain).stats.solutions == on.count);
 
     // With every rule on: exactly the meshes of the unrestricted search
     // that pass both checks.

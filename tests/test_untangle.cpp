@@ -154,8 +154,11 @@ TEST_CASE("untangle: the bundled blocks' meshes: valid, or shown to have no vali
 TEST_CASE("untangle: a failure never claims a valid mesh (3x1x1 block, 6 interior vertices)") {
   // 100 meshes: most have a flat corner of boundary vertices; for a few
   // the minimisation finds no valid placement within its iterations.
+  // (Pinched ones included: 96 of the 100.)
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{200, 6});
-  const Found f = search(pb);
+  ModelOptions mo;
+  mo.manifold = false;
+  const Found f = search(pb, mo);
   REQUIRE(f.meshes.size() == 100);
   UntangleOptions opt;
   opt.max_iterations = sanitized ? 40 : 200;

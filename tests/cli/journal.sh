@@ -30,7 +30,7 @@ PY
 }
 
 box="$data/block_3x1x1.mesh"
-level=(-H 15 -V 11)
+level=(-H 15 -V 11 --no-manifold)
 
 # the reference: plain DFS
 "$hexcp" search "$box" "${level[@]}" -q --json -o "$tmp/ref" >"$tmp/ref.out" 2>/dev/null ||

@@ -1,0 +1,118 @@
+// hexcp — mesh core: pinched vertices and edges.
+#include "mesh/links.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+#include "mesh/hex_pattern.hpp"
+
+namespace hexcp {
+
+namespace {
+
+using Face = std::array<int, 4>;  // sorted labels
+
+int find_root(std::vector<int>& up, int i) {
+  while (up[i] != i) i = up[i] = up[up[i]];
+  return i;
+}
+
+bool has(const Hex& h, int v) { return std::find(h.begin(), h.end(), v) != h.end(); }
+
+bool has_edge(const Hex& h, int a, int b) {
+  for (auto [i, j] : cube::edges)
+    if ((h[i] == a && h[j] == b) || (h[i] == b && h[j] == a)) return true;
+  return false;
+}
+
+/// The faces of h (sorted label sets) that contain a and b (a == b: one label).
+int faces_at(const Hex& h, int a, int b, Face* out) {
+  int n = 0;
+  for (const auto& f : cube::faces) {
+    Face q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+    if (std::find(q.begin(), q.end(), a) == q.end() || std::find(q.begin(), q.end(), b) == q.end()) continue;
+    std::sort(q.begin(), q.end());
+    out[n++] = q;
+  }
+  return n;
+}
+
+/// The hexahedra `at`, joined through their faces containing a and b: the
+/// number of groups, and the number of distinct such faces.
+std::pair<int, int> groups(const std::vector<const Hex*>& at, int a, int b) {
+  const int n = static_cast<int>(at.size());
+  std::vector<Face> faces;
+  std::vector<int> owner;
+  for (int i = 0; i < n; ++i) {
+    Face f[3];
+    const int k = faces_at(*at[i], a, b, f);
+    for (int j = 0; j < k; ++j) {
+      faces.push_back(f[j]);
+      owner.push_back(i);
+    }
+  }
+  std::vector<int> up(n);
+  std::iota(up.begin(), up.end(), 0);
+  int count = n, distinct = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    std::size_t j = 0;
+    while (j < i && faces[j] != faces[i]) ++j;
+    if (j == i) {
+      ++distinct;
+      continue;
+    }
+    const int x = find_root(up, owner[i]), y = find_root(up, owner[j]);
+    if (x != y) {
+      up[x] = y;
+      --count;
+    }
+  }
+  return {count, distinct};
+}
+
+}  // namespace
+
+VertexLink vertex_link(std::span<const Hex> hexes, int v) {
+  std::vector<const Hex*> at;
+  std::vector<int> neighbours;
+  for (const Hex& h : hexes) {
+    if (!has(h, v)) continue;
+    at.push_back(&h);
+    for (auto [a, b] : cube::edges)
+      if (h[a] == v || h[b] == v) neighbours.push_back(h[a] == v ? h[b] : h[a]);
+  }
+  std::sort(neighbours.begin(), neighbours.end());
+  const auto edges = std::unique(neighbours.begin(), neighbours.end()) - neighbours.begin();
+  const auto [components, quads] = groups(at, v, v);
+  return {components, static_cast<int>(edges) - quads + static_cast<int>(at.size())};
+}
+
+int edge_fan_components(std::span<const Hex> hexes, int a, int b) {
+  std::vector<const Hex*> at;
+  for (const Hex& h : hexes)
+    if (has_edge(h, a, b)) at.push_back(&h);
+  return groups(at, a, b).first;
+}
+
+bool vertex_pinched(std::span<const Hex> hexes, int v, int nb) {
+  const VertexLink l = vertex_link(hexes, v);
+  return l.components != 1 || l.euler != (v < nb ? 1 : 2);
+}
+
+PinchReport find_pinches(std::span<const Hex> hexes, int nb) {
+  PinchReport r;
+  std::set<int> vertices;
+  std::set<std::array<int, 2>> edges;
+  for (const Hex& h : hexes) {
+    vertices.insert(h.begin(), h.end());
+    for (auto [i, j] : cube::edges) edges.insert({std::min(h[i], h[j]), std::max(h[i], h[j])});
+  }
+  for (int v : vertices)
+    if (vertex_pinched(hexes, v, nb)) r.vertices.push_back(v);
+  for (const auto& e : edges)
+    if (edge_fan_components(hexes, e[0], e[1]) != 1) r.edges.push_back(e);
+  return r;
+}
+
+}  // namespace hexcp
