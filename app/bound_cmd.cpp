@@ -166,7 +166,7 @@ int BoundCommand::parse(const std::vector<std::string>& args) {
       "json", "one JSON object per level on stdout, then a summary object")(
       "quiet,q", "no progress");
   add_engine_options(desc_);
-  add_rule_options(desc_);
+  add_rule_options(desc_, "boundary");
   add_untangle_options(desc_);
   po::positional_options_description pos;
   pos.add("boundary", 1);
@@ -256,7 +256,11 @@ void BoundCommand::report_level(const Level& l) {
         << "   nodes " << st.nodes << ", failures " << st.failures << ", " << std::fixed
         << std::setprecision(2) << st.time_s << " s"
         << (l.non_balls ? ", " + plural(l.non_balls, "non-ball mesh", "non-ball meshes") : "")
-        << (l.written.empty() ? "" : ", written to " + l.written + " (" + l.quality + ")") << "\n";
+        << (l.written.empty() ? "" : ", written to " + l.written + " (" + l.quality + ")")
+        << (st.rules.boundary_symmetry ? ", symmetry of the boundary broken (" + std::to_string(st.group_order) +
+                                             " automorphisms)"
+                                       : "")
+        << "\n";
   human.unsetf(std::ios::floatfield);
   if (!json_) return;
   Json j;
@@ -267,7 +271,9 @@ void BoundCommand::report_level(const Level& l) {
       .unum("nodes", st.nodes)
       .unum("failures", st.failures)
       .real("time_s", st.time_s)
-      .unum("non_ball_meshes", l.non_balls);
+      .unum("non_ball_meshes", l.non_balls)
+      .str("symmetry", st.rules.boundary_symmetry ? "boundary" : "none")
+      .num("group_order", st.group_order);
   std::cout << j.dump() << std::endl;
 }
 

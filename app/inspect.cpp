@@ -12,6 +12,7 @@
 #include "mesh/quad_mesh.hpp"
 #include "mesh/links.hpp"
 #include "mesh/topology.hpp"
+#include "symmetry/automorphisms.hpp"
 #include "model/hex_space.hpp"
 
 namespace hexcp::app {
@@ -111,7 +112,44 @@ struct SurfaceInfo {
   RuleVerdict bipartite, homology;
   std::vector<int> genus, component_quads;
   std::vector<std::string> parity;
+  // The automorphism group (symmetry/automorphisms.hpp); order 0: too large to list.
+  long group_order = 0, orientation_preserving = 0;
+  std::vector<std::vector<long>> vertex_orbits, quad_orbits;  ///< 1-based members
 };
+
+/// The group's order and its orbits of vertices and quads, 1-based.
+void symmetry_info(const QuadMesh& m, SurfaceInfo* info) {
+  std::vector<sym::SurfaceMap> group;
+  try {
+    group = sym::automorphisms(m);
+  } catch (const std::length_error&) {
+    return;  // more than a million elements (many isomorphic components)
+  }
+  info->group_order = static_cast<long>(group.size());
+  for (const auto& g : group) info->orientation_preserving += g.preserves_orientation;
+  sym::QuadGraph qg;
+  if (!qg.build(m.quads())) return;
+  const sym::Orbits o = sym::orbits(qg, group);
+  info->vertex_orbits.resize(o.num_vertex_orbits);
+  info->quad_orbits.resize(o.num_quad_orbits);
+  for (std::size_t v = 0; v < o.vertex.size(); ++v)
+    if (o.vertex[v] >= 0) info->vertex_orbits[o.vertex[v]].push_back(static_cast<long>(v) + 1);
+  for (std::size_t q = 0; q < o.quad.size(); ++q) info->quad_orbits[o.quad[q]].push_back(static_cast<long>(q) + 1);
+}
+
+/// Orbits as a JSON list of lists.
+std::string orbits_json(const std::vector<std::vector<long>>& orbits) {
+  std::string s = "[";
+  for (const auto& o : orbits) {
+    s += s.size() > 1 ? ",[" : "[";
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      if (i) s += ",";
+      s += std::to_string(o[i]);
+    }
+    s += "]";
+  }
+  return s + "]";
+}
 
 SurfaceInfo surface_info(const QuadMesh& m, const Problem& pb) {
   SurfaceInfo info;
@@ -124,6 +162,7 @@ SurfaceInfo surface_info(const QuadMesh& m, const Problem& pb) {
     info.component_quads.push_back(static_cast<int>(c.quads.size()));
     info.parity.push_back(c.quads.size() % 2 ? "odd" : "even");
   }
+  symmetry_info(m, &info);
   return info;
 }
 
@@ -156,7 +195,27 @@ void print_info_json(const std::string& file, const QuadMesh& m, const Problem& 
   j.boolean("homology_default", info.homology.on);
   sound_json(j, "homology_sound", info.homology.sound);
   j.str("homology_reason", info.homology.reason);
+  j.num("automorphisms", info.group_order)
+      .num("orientation_preserving", info.orientation_preserving)
+      .raw("vertex_orbits", orbits_json(info.vertex_orbits))
+      .raw("quad_orbits", orbits_json(info.quad_orbits));
   std::cout << j.dump() << "\n";
+}
+
+void print_symmetry_text(const SurfaceInfo& info) {
+  if (info.group_order == 0) {
+    std::cout << "  automorphisms: more than a million (not listed)\n";
+    return;
+  }
+  std::cout << "  automorphisms: " << info.group_order << " (" << info.orientation_preserving
+            << " keep the orientation); orbits of vertices " << info.vertex_orbits.size() << ", of quads "
+            << info.quad_orbits.size() << "\n";
+  for (const auto& [name, orbits] : {std::pair{"vertex", &info.vertex_orbits}, std::pair{"quad", &info.quad_orbits}})
+    for (const auto& o : *orbits) {
+      std::cout << "    " << name << " orbit (" << o.size() << "):";
+      for (long x : o) std::cout << " " << x;
+      std::cout << "\n";
+    }
 }
 
 void print_info_text(const std::string& file, const QuadMesh& m, const Problem& pb,
@@ -186,6 +245,7 @@ void print_info_text(const std::string& file, const QuadMesh& m, const Problem& 
   std::cout << "  search rules:\n"
             << "    bipartite: " << info.bipartite.reason << "\n"
             << "    z2-homology: " << info.homology.reason << "\n";
+  print_symmetry_text(info);
 }
 
 /// What `hexcp check` found in one solution file.
@@ -251,7 +311,10 @@ std::vector<long> one_based(const std::vector<int>& v) {
 /// Edges as a JSON list of pairs of 1-based vertex numbers.
 std::string one_based_edges(const std::vector<std::array<int, 2>>& e) {
   std::string out = "[";
-  for (auto [a, b] : e) out += (out.size() > 1 ? ",[" : "[") + std::to_string(a + 1) + "," + std::to_string(b + 1) + "]";
+  for (auto [a, b] : e) {
+    out += out.size() > 1 ? ",[" : "[";
+    out += std::to_string(a + 1) + "," + std::to_string(b + 1) + "]";
+  }
   return out + "]";
 }
 

@@ -185,7 +185,7 @@ int SearchCommand::parse(const std::vector<std::string>& given) {
       "mpi", "the subproblems over MPI ranks: mpirun -np N hexcp search --mpi ... (rank 0 is the "
              "master)");
   add_engine_options(desc_);
-  add_rule_options(desc_);
+  add_rule_options(desc_, "none");
   add_untangle_options(desc_);
   pos_.add("boundary", 1);
   int status = 0;
@@ -369,6 +369,10 @@ void SearchCommand::report_text(const SearchStats& st) {
     if (!st.complete && !work_dir_.empty())
       human << "  hexcp search --resume " << work_dir_ << " finishes the search\n";
   }
+  if (st.rules.boundary_symmetry)
+    human << "  symmetry: the boundary's " << st.group_order << " automorphisms broken: "
+          << plural(st.classes, "class", "classes") << " of meshes (each written once), "
+          << st.representatives << " found before removing ties\n";
   human << geometry_.summary();
   if (pinched_)
     human << "  pinched: " << pinched_ << " of the " << plural(seen_, "mesh", "meshes")
@@ -407,6 +411,11 @@ void SearchCommand::report_json(const SearchStats& st) const {
       .strs("warnings", st.warnings)
       .raw("quality", geometry_.json())
       .unum("pinched", pinched_)
+      .str("symmetry", st.rules.boundary_symmetry ? "boundary" : "none")
+      .num("group_order", st.group_order)
+      .unum("classes", st.classes)
+      .unum("representatives", st.representatives)
+      .nums("class_orbits", st.class_orbits)
       .unum("pinched_checked", seen_)
       .unum("state_copies", st.state_copies)
       .real("state_bytes_per_copy", st.state_bytes_per_copy)

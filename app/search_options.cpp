@@ -54,7 +54,7 @@ int InterruptGuard::status() {
   return g_interrupt.load() ? 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT) : 0;
 }
 
-void add_rule_options(po::options_description& desc) {
+void add_rule_options(po::options_description& desc, const char* symmetry_default) {
   std::string known;
   for (auto* h : branch::front_heuristics()) {
     if (!known.empty()) known += '|';
@@ -76,6 +76,9 @@ void add_rule_options(po::options_description& desc) {
       "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "no-label-bound", "labels nb + V instead of nb + min(V, 4 (H - 1)) (to measure the bound)")(
       "no-manifold", "allow pinched vertices and edges (meshes of pseudo-manifolds too)")(
+      "symmetry", po::value<std::string>()->default_value(symmetry_default),
+      "boundary: break the boundary's automorphisms, find each class of meshes once (with its "
+      "number of meshes); none: find every mesh")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
       "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
@@ -123,6 +126,9 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   mo->front_lookahead = vm.count("no-front-lookahead") == 0;
   mo->label_bound = vm.count("no-label-bound") == 0;
   mo->manifold = vm.count("no-manifold") == 0;
+  const std::string sym = vm["symmetry"].as<std::string>();
+  if (sym != "boundary" && sym != "none") return bad("--symmetry is boundary or none, not '" + sym + "'");
+  mo->symmetry = sym == "boundary" ? Symmetry::Boundary : Symmetry::None;
   mo->gecode_distinct = vm.count("gecode-distinct") > 0;
   for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
                              std::tuple{"homology", "no-homology", &mo->homology}}) {

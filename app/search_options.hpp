@@ -13,7 +13,8 @@ namespace hexcp::app {
 
 /// --front, --vertex-order, --value-order, --precedence, and the switches
 /// of the optional rules.
-void add_rule_options(po::options_description& desc);
+/// symmetry_default: "boundary" (hexcp bound) or "none" (hexcp search).
+void add_rule_options(po::options_description& desc, const char* symmetry_default);
 /// --threads, --parallel, --split, --subproblems, --time-limit, --progress,
 /// --copy-distance, --adaptive-distance.
 void add_engine_options(po::options_description& desc);

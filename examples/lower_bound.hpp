@@ -35,7 +35,9 @@ inline int prove_levels(const QuadMesh& boundary, By by, int from, int to, unsig
     SearchOptions so;
     so.threads = threads;
     so.limit = 1;
-    const SearchStats st = run_search(pb, ModelOptions{}, so);
+    ModelOptions mo;
+    mo.symmetry = Symmetry::Boundary;  // one mesh per class: a level is empty or not all the same
+    const SearchStats st = run_search(pb, mo, so);
     std::printf("  at most %2d %-17s %-6s %12llu nodes %9.2f s\n", k, k == 1 ? one : what,
                 st.solutions ? "MESH" : "none", static_cast<unsigned long long>(st.nodes),
                 st.time_s);

@@ -3,6 +3,7 @@
 
 #include <gecode/minimodel.hh>
 
+#include <memory>
 #include <stdexcept>
 
 #include "mesh/error.hpp"
@@ -16,6 +17,9 @@
 #include "propagators/front_lookahead.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
+#include <memory>
+
+#include "symmetry/boundary_lex_leader.hpp"
 #include "symmetry/interior_precedence.hpp"
 
 using namespace Gecode;
@@ -38,7 +42,9 @@ const char* precedence_name(Precedence p) {
 class ModelRules : public SharedHandle::Object, public branch::HexRules {
  public:
   ModelRules(const Problem& pb, const RuleSet& r, const ModelOptions& opt)
-      : pb_(pb), r_(r), forbidden_(opt.forbidden_edges) {}
+      : pb_(pb), r_(r), forbidden_(opt.forbidden_edges) {
+    if (r_.boundary_symmetry) symmetry_ = std::make_unique<const sym::BoundarySymmetry>(pb.boundary());
+  }
 
   prop::HexVars start(Space& home, const prop::MeshStateHandle& s, int k, const prop::Glued& g) const override {
     const PartialMesh& m = s.mesh();
@@ -82,11 +88,14 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     if (r_.precedence == Precedence::Propagator) GECODE_ES_FAIL(sym::InteriorPrecedence::post(home, x, s, k));
     if (r_.precedence == Precedence::Gecode) sym::post_gecode_precedence(home, x, s);
     if (r_.forbidden_edges) GECODE_ES_FAIL(ForbiddenEdges::post(home, x, s, k, forbidden_));
+    if (symmetry_ && symmetry_->order() > 1)
+      GECODE_ES_FAIL(sym::BoundaryLexLeader::post(home, x, s, k, symmetry_.get()));
   }
 
   const Problem& pb_;
   RuleSet r_;
   const prop::LabelPairs& forbidden_;
+  std::unique_ptr<const sym::BoundarySymmetry> symmetry_;  ///< immutable, read by every space
 };
 
 }  // namespace
@@ -102,6 +111,7 @@ std::vector<std::string> RuleSet::names() const {
   if (bipartite) r.push_back("bipartite");
   if (homology) r.push_back("z2-homology");
   if (forbidden_edges) r.push_back("forbidden-edges");
+  if (boundary_symmetry) r.push_back("boundary-lex-leader");
   return r;
 }
 
@@ -116,6 +126,8 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.front_lookahead = opt.front_lookahead;
   r.manifold = opt.manifold;
   r.precedence = opt.precedence;
+  r.boundary_symmetry =
+      opt.symmetry == Symmetry::Boundary && !r.forbidden_edges && opt.precedence != Precedence::None;
   r.gecode_distinct = opt.gecode_distinct;
   r.label_bound = opt.label_bound;
   const branch::FrontHeuristic* h =

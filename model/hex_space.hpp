@@ -28,6 +28,11 @@ enum class Switch { Auto, On, Off };
 /// How interior labels are kept in order (symmetry/interior_precedence.hpp).
 enum class Precedence { Builtin, Propagator, Gecode, None };
 
+/// Which symmetry of the boundary is broken: none (every mesh of a class is
+/// found), or the boundary's automorphisms (symmetry/boundary_lex_leader.hpp:
+/// at least one mesh per class; the search's class filter keeps one).
+enum class Symmetry { None, Boundary };
+
 struct ModelOptions {
   /// Front heuristic by name (branchers/front_heuristic.hpp); "" = default.
   std::string front;
@@ -42,6 +47,9 @@ struct ModelOptions {
   /// No pinched vertex or edge (propagators/manifold.hpp); off: meshes of
   /// pseudo-manifolds too (--no-manifold).
   bool manifold = true;
+  /// Off unless asked for (hexcp bound and the examples ask); switched off
+  /// with forbidden edges (not invariant) and without value precedence.
+  Symmetry symmetry = Symmetry::None;
   Precedence precedence = Precedence::Builtin;
   /// Vertex distinctness within a hexahedron with Gecode's distinct()
   /// (IPL_VAL) instead of DistinctVertices: the same pruning, kept to
@@ -73,6 +81,7 @@ struct RuleSet {
   bool bipartite = false;
   bool homology = false;
   bool forbidden_edges = false;
+  bool boundary_symmetry = false;  ///< BoundaryLexLeader posted (the group may still be trivial)
   bool label_bound = true;
   std::string front, vertex_order, value_order;
   std::vector<std::string> names() const;  ///< for reports: every rule on

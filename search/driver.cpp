@@ -1,5 +1,9 @@
 // hexcp — search: the driver.
 #include "search/driver.hpp"
+
+#include <optional>
+
+#include "search/classes.hpp"
 #include "search/decompose.hpp"
 #include "search/decomposed.hpp"
 #include "search/engine_parts.hpp"
@@ -217,11 +221,29 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
   const bool decomposed =
       opt.mpi || !opt.work_dir.empty() ||
       (want > 1 && opt.parallel != ParallelMode::GecodeStealing && opt.limit == 0);
+  const RuleSet rules = resolve_rules(pb, model);
+  // One mesh per class: the callback sees each new class once (it runs
+  // under the collector's lock, so the filter needs none of its own).
+  std::optional<MeshClasses> classes;
+  if (rules.boundary_symmetry) classes.emplace(pb.boundary());
+  std::uint64_t delivered = 0;
+  const SolutionCallback filtered = [&](std::uint64_t, const std::vector<Hex>& hexes, int interior) {
+    if (classes->add(hexes) == 0) return true;
+    return !on_solution || on_solution(++delivered, hexes, interior);
+  };
+  const SolutionCallback& cb = classes ? filtered : on_solution;
   SearchStats st =
-      !decomposed ? run_in_memory(pb, model, opt, on_solution, on_progress)
-      : opt.mpi   ? detail::run_decomposed_mpi(pb, model, opt, on_solution, on_progress)
-                  : detail::run_decomposed(pb, model, opt, on_solution, on_progress);
-  st.rules = resolve_rules(pb, model);
+      !decomposed ? run_in_memory(pb, model, opt, cb, on_progress)
+      : opt.mpi   ? detail::run_decomposed_mpi(pb, model, opt, cb, on_progress)
+                  : detail::run_decomposed(pb, model, opt, cb, on_progress);
+  if (classes && !st.mpi_worker) {
+    st.representatives = st.solutions;
+    st.classes = classes->classes();
+    st.solutions = classes->meshes();
+    st.group_order = classes->group_order();
+    st.class_orbits = classes->orbit_sizes();
+  }
+  st.rules = rules;
   st.slots = pb.slots();
   return st;
 }

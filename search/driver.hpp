@@ -68,7 +68,15 @@ struct SearchOptions {
 };
 
 struct SearchStats {
+  /// Meshes (up to interior renaming). With the boundary's symmetry broken:
+  /// the sum of the classes' orbit sizes, the count of the search without it.
   std::uint64_t solutions = 0;
+  /// With the boundary's symmetry broken (else 0 and empty): the classes,
+  /// the meshes the engine reported (representatives, ties included), the
+  /// group's order and each class's orbit size (search/classes.hpp).
+  std::uint64_t classes = 0, representatives = 0;
+  int group_order = 0;
+  std::vector<std::uint64_t> class_orbits;
   bool complete = false;   ///< the whole tree was explored
   bool interrupted = false;
   std::uint64_t nodes = 0;

@@ -1,0 +1,136 @@
+// hexcp tests: the boundary's symmetry broken in the exhaustive search
+// (symmetry/boundary_lex_leader.hpp, search/classes.hpp): every class of
+// meshes is found once, the orbit sizes add up to the plain count, whatever
+// the heuristic or the engine.
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "branchers/front_heuristic.hpp"
+#include "mesh/hex_mesh.hpp"
+#include "oracle.hpp"
+#include "search_util.hpp"
+#include "symmetry/automorphisms.hpp"
+
+using namespace hexcp;
+using namespace hexcp::test;
+
+namespace {
+
+struct Instance {
+  const char* name;
+  int h, v;
+  bool manifold;
+};
+
+const Instance instances[] = {{"cube.mesh", 7, 8, false},        {"block_2x1x1.mesh", 8, 6, false},
+                              {"block_3x1x1.mesh", 12, 6, false}, {"block_3x1x1.mesh", 12, 6, true},
+                              {"block_2x2x1.mesh", 8, 4, false},  {"block_2x2x1.mesh", 9, 4, true},
+                              {"pyramid.mesh", 200, 5, true},     {"spindle.mesh", 200, 12, true}};
+
+/// The class of a mesh by the oracle's canonical form (independent of
+/// symmetry/mesh_class): the smallest over the boundary's automorphisms.
+oracle::MeshKey class_key(const std::vector<Hex>& hexes, const std::vector<sym::SurfaceMap>& group, int nb) {
+  oracle::MeshKey best;
+  bool first = true;
+  for (const auto& g : group) {
+    std::vector<Hex> image = hexes;
+    for (Hex& h : image) {
+      for (int& x : h)
+        if (x < nb) x = g.image[x];
+      // A mirror image is written reversed (the oracle's form keeps orientation).
+      if (!g.preserves_orientation) h = {h[0], h[3], h[2], h[1], h[4], h[7], h[6], h[5]};
+    }
+    const oracle::MeshKey k = oracle::canonical(image, nb);
+    if (first || k < best) best = k;
+    first = false;
+  }
+  return best;
+}
+
+ModelOptions options(bool manifold, Symmetry s) {
+  ModelOptions mo;
+  mo.manifold = manifold;
+  mo.symmetry = s;
+  return mo;
+}
+
+std::set<oracle::MeshKey> classes_of(const Found& f, const std::vector<sym::SurfaceMap>& group, int nb) {
+  std::set<oracle::MeshKey> s;
+  for (const auto& m : f.meshes) s.insert(class_key(m, group, nb));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain count") {
+  int with_classes = 0;
+  for (const Instance& x : instances) {
+    CAPTURE(x.name);
+    CAPTURE(x.h);
+    CAPTURE(x.v);
+    const Problem pb(boundary(x.name), Limits{x.h, x.v});
+    const auto group = sym::automorphisms(pb.boundary());
+    const Found plain = search(pb, options(x.manifold, Symmetry::None));
+    const Found broken = search(pb, options(x.manifold, Symmetry::Boundary));
+    REQUIRE(broken.stats.complete);
+    CHECK(broken.stats.rules.boundary_symmetry);
+    CHECK(broken.stats.group_order == static_cast<int>(group.size()));
+    CHECK(broken.stats.solutions == plain.stats.solutions);
+    CHECK(broken.stats.classes == broken.meshes.size());
+    CHECK(broken.stats.class_orbits.size() == broken.meshes.size());
+    CHECK(broken.stats.nodes <= plain.stats.nodes);
+    const auto found = classes_of(broken, group, pb.nb());
+    CHECK(found.size() == broken.meshes.size());  // no two representatives of one class
+    CHECK(found == classes_of(plain, group, pb.nb()));  // and none lost
+    // Each class's orbit: the plain meshes of that class.
+    std::map<oracle::MeshKey, std::uint64_t> per_class;
+    for (const auto& m : plain.meshes) ++per_class[class_key(m, group, pb.nb())];
+    for (std::size_t i = 0; i < broken.meshes.size(); ++i)
+      CHECK(per_class[class_key(broken.meshes[i], group, pb.nb())] == broken.stats.class_orbits[i]);
+    for (std::size_t i = 0; i < broken.meshes.size(); ++i)
+      CHECK(check_hex_mesh(pb.boundary(), broken.meshes[i], pb.nb() + broken.interior[i]).valid);
+    with_classes += broken.stats.classes > 1;
+  }
+  CHECK(with_classes >= 4);
+}
+
+TEST_CASE("symmetry: the same classes for every front heuristic, thread count and engine") {
+  const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
+  const auto group = sym::automorphisms(pb.boundary());
+  const ModelOptions mo = options(false, Symmetry::Boundary);
+  const Found ref = search(pb, mo);
+  const auto want = classes_of(ref, group, pb.nb());
+  REQUIRE(want.size() == 11);
+  for (auto* heur : branch::front_heuristics()) {
+    CAPTURE(heur->name());
+    ModelOptions h = mo;
+    h.front = heur->name();
+    const Found f = search(pb, h);
+    CHECK(f.stats.classes == want.size());
+    CHECK(f.stats.solutions == 100);
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  }
+  for (auto mode : {ParallelMode::Processes, ParallelMode::Split, ParallelMode::GecodeStealing}) {
+    CAPTURE(static_cast<int>(mode));
+    SearchOptions so;
+    so.threads = 2;
+    so.parallel = mode;
+    const Found f = search_with(pb, mo, so);
+    CHECK(f.stats.classes == want.size());
+    CHECK(f.stats.solutions == 100);
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  }
+}
+
+TEST_CASE("symmetry: off with forbidden edges and without value precedence") {
+  const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
+  ModelOptions mo = options(true, Symmetry::Boundary);
+  mo.forbidden_edges = {{0, 6}};
+  CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
+  mo.forbidden_edges.clear();
+  mo.precedence = Precedence::None;
+  CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
+  mo.precedence = Precedence::Builtin;
+  CHECK(resolve_rules(pb, mo).boundary_symmetry);
+}
