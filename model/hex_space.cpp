@@ -55,7 +55,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     prop::HexVars x(8);
     for (int i = 0; i < 4; ++i) x[i] = IntVar(home, g[i], g[i]);
     for (int j = 0; j < 4; ++j) x[4 + j] = IntVar(home, 0, limit - 1);
-    post(home, x, s, k);  // before pruning: see prop::prune_row
+    post(s.state().post_home(home), x, s, k);  // before pruning: see prop::prune_row
     for (int j = 0; j < 4 && !home.failed(); ++j)
       if (me_failed(prop::prune_row(home, x[4 + j], forb + static_cast<std::size_t>(j) * w, limit))) home.fail();
     return x;
@@ -72,7 +72,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
 
 
  private:
-  void post(Space& home, const prop::HexVars& x, const prop::MeshStateHandle& s, int k) const {
+  void post(Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int k) const {
     using namespace prop;
     if (r_.gecode_distinct)
       distinct(home, x, IPL_VAL);
@@ -156,6 +156,7 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   bool ok = false;
   auto* state = new (*this) prop::MeshState(*this, pb, parts, &ok);
   state_ = prop::MeshStateHandle(state);
+  prop::RulePostAnchor::post(*this, state_);
   // No mesh: an obstruction on the boundary, no hexahedron allowed, or a
   // rule that already fails on the boundary (not bipartite, an odd 2-cycle).
   if (!ok || !pb.obstructions().empty() || pb.slots() == 0 ||

@@ -87,7 +87,19 @@ class MeshState : public Gecode::LocalObject {
   /// reducing those quads again (not copied with the state).
   void keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r);
 
+  /// Where the rules of a new hexahedron are posted from: `home` as seen
+  /// from this space's RulePostAnchor, if there is one. A propagator posted
+  /// from a plain Home gets a new entry in Gecode's global propagator
+  /// information (AFC), shared by all spaces of a search and never freed:
+  /// about 40 bytes per node for rules posted at every node. Posted from
+  /// another propagator, it shares that one's entry.
+  Gecode::Home post_home(Gecode::Space& home) const {
+    return anchor_ ? Gecode::Home(home)(*anchor_) : Gecode::Home(home);
+  }
+  void set_anchor(Gecode::Propagator* p) { anchor_ = p; }
+
  private:
+  Gecode::Propagator* anchor_ = nullptr;  ///< not copied: the anchor's copy sets it
   PartialMesh mesh_;
   Store<GlueScore> scores_;  ///< per front record (closed ones: anything)
   bool scored_ = false;
@@ -105,6 +117,30 @@ class MeshStateHandle : public Gecode::LocalHandle {
   MeshState& state() const { return *static_cast<MeshState*>(object()); }
   const PartialMesh& mesh() const { return state().mesh(); }
   void update(Gecode::Space& home, MeshStateHandle& h) { LocalHandle::update(home, h); }
+};
+
+/// A propagator that never runs (no subscriptions, never scheduled), kept in
+/// every space for the whole search so that the rules posted at each node
+/// share its entry of Gecode's propagator information (MeshState::post_home).
+class RulePostAnchor : public Gecode::Propagator {
+ public:
+  static void post(Gecode::Home home, const MeshStateHandle& s) { (void)new (home) RulePostAnchor(home, s); }
+  Gecode::Propagator* copy(Gecode::Space& home) override { return new (home) RulePostAnchor(home, *this); }
+  Gecode::ExecStatus propagate(Gecode::Space&, const Gecode::ModEventDelta&) override { return Gecode::ES_FIX; }
+  Gecode::PropCost cost(const Gecode::Space&, const Gecode::ModEventDelta&) const override {
+    return Gecode::PropCost::unary(Gecode::PropCost::LO);
+  }
+  void reschedule(Gecode::Space&) override {}
+
+ private:
+  MeshStateHandle state_;
+  RulePostAnchor(Gecode::Home home, const MeshStateHandle& s) : Propagator(home), state_(s) {
+    state_.state().set_anchor(this);
+  }
+  RulePostAnchor(Gecode::Space& home, RulePostAnchor& p) : Propagator(home, p) {
+    state_.update(home, p.state_);
+    state_.state().set_anchor(this);
+  }
 };
 
 }  // namespace hexcp::prop

@@ -86,7 +86,7 @@ TEST_CASE("automorphisms: group orders of the bundled boundaries") {
   }
 }
 
-TEST_CASE("automorphisms: a polycube without symmetry has the trivial group; orbits") {
+TEST_CASE("automorphisms: a polycube without symmetry has the trivial group, and orbits") {
   // A row of three cells with a bump in y on the first and in z on the second.
   const QuadMesh s = surface_of({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 0, 1}});
   const auto group = sym::automorphisms(s);
@@ -112,7 +112,7 @@ TEST_CASE("automorphisms: a polycube without symmetry has the trivial group; orb
   CHECK(os.num_quad_orbits == 1);
 }
 
-TEST_CASE("isomorphism: a relabelled mirrored copy is isomorphic; same degrees are not enough") {
+TEST_CASE("isomorphism: a relabelled mirrored copy is isomorphic, same degrees are not enough") {
   for (const char* name : {"pyramid.mesh", "spindle.mesh", "block_3x1x1.mesh"}) {
     INFO(name);
     const QuadMesh a = boundary(name);
