@@ -30,7 +30,8 @@ if(HEXCP_SANITIZE)
 endif()
 
 # The layers, each a library that depends only on those below it:
-#   mesh  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+#   mesh  <-  symmetry (plain)  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+#                               <-  shelling (beside model)                                        <-  hexcp
 # Regina (Debian: regina-normal-dev) decides whether a mesh is a ball; without
 # it the build still works and says it cannot decide.
 option(HEXCP_REGINA "Use Regina to recognise 3-balls, if found" ON)
@@ -62,9 +63,25 @@ if(HEXCP_HAVE_REGINA)
   target_link_libraries(hexcp_mesh PRIVATE ${REGINA_ENGINE_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 endif()
 
+# symmetry/ without Gecode (automorphisms, isomorphism, canonical codes and
+# forms): its own library, under the rules and the shelling engine.
+set(HEXCP_SYMMETRY_PLAIN symmetry/quad_graph.cpp symmetry/automorphisms.cpp
+    symmetry/canonical_code.cpp symmetry/mesh_class.cpp)
+add_library(hexcp_symmetry STATIC ${HEXCP_SYMMETRY_PLAIN})
+target_link_libraries(hexcp_symmetry PUBLIC hexcp_mesh)
+
 file(GLOB HEXCP_RULES_SOURCES CONFIGURE_DEPENDS propagators/*.cpp branchers/*.cpp symmetry/*.cpp)
+foreach(src IN LISTS HEXCP_SYMMETRY_PLAIN)
+  list(REMOVE_ITEM HEXCP_RULES_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+endforeach()
 add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
-target_link_libraries(hexcp_rules PUBLIC hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
+target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
+
+# shelling/: the Chapter 5 engine (quad flips, shelling search, table of
+# small shellable boundaries), beside model/: mesh/ and symmetry/ only.
+file(GLOB HEXCP_SHELLING_SOURCES CONFIGURE_DEPENDS shelling/*.cpp)
+add_library(hexcp_shelling STATIC ${HEXCP_SHELLING_SOURCES})
+target_link_libraries(hexcp_shelling PUBLIC hexcp_symmetry hexcp_mesh)
 
 file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
@@ -100,7 +117,7 @@ endif()
 
 file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(hexcp ${HEXCP_APP_SOURCES})
-target_link_libraries(hexcp PRIVATE hexcp_search Boost::program_options)
+target_link_libraries(hexcp PRIVATE hexcp_search hexcp_shelling Boost::program_options)
 target_compile_definitions(hexcp PRIVATE HEXCP_VERSION="${PROJECT_VERSION}")
 
 file(GLOB HEXCP_EXAMPLES CONFIGURE_DEPENDS examples/*.cpp)

@@ -13,6 +13,10 @@ int cmd_check(const std::vector<std::string>& args);
 int cmd_convert(const std::vector<std::string>& args);
 int cmd_search(const std::vector<std::string>& args);
 int cmd_bound(const std::vector<std::string>& args);
+// The Chapter 5 engine (shelling/): app/shell_cmd.cpp, app/table_cmd.cpp, app/mesh_cmd.cpp.
+int cmd_shell(const std::vector<std::string>& args);
+int cmd_table(const std::vector<std::string>& args);
+int cmd_mesh(const std::vector<std::string>& args);
 
 /// Exit status for bad input or usage.
 constexpr int exit_usage = 2;

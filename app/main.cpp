@@ -20,6 +20,9 @@ const char* usage =
     "  search BOUNDARY -H H -V V   list every mesh with at most H hexahedra and V interior vertices\n"
     "  bound BOUNDARY --by interior-vertices|hexes --to B\n"
     "                              exhaust levels A..B: \"no mesh with at most k ...\" (thesis 4.1.4)\n"
+    "  shell BOUNDARY -H H [-V V]  every shellable mesh (by quad flips), each class up to symmetry once\n"
+    "  table build|info            the table of boundaries shellable with at most n hexahedra\n"
+    "  mesh BOUNDARY [--table T]   find one mesh by quad flips and the table (thesis 5.2)\n"
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
 
@@ -43,6 +46,9 @@ int main(int argc, char** argv) {
   if (cmd == "convert") return hexcp::app::cmd_convert(args);
   if (cmd == "search") return hexcp::app::cmd_search(args);
   if (cmd == "bound") return hexcp::app::cmd_bound(args);
+  if (cmd == "shell") return hexcp::app::cmd_shell(args);
+  if (cmd == "table") return hexcp::app::cmd_table(args);
+  if (cmd == "mesh") return hexcp::app::cmd_mesh(args);
   std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
   return hexcp::app::exit_usage;
 }

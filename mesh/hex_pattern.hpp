@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 
 namespace hexcp::cube {
 
@@ -40,5 +41,25 @@ constexpr std::array<std::array<PairKind, 8>, 8> make_kinds() {
   return k;
 }
 inline constexpr auto kind = make_kinds();
+
+/// The face opposite face f (in `faces` order: (0,1), (2,4), (3,5)).
+inline constexpr std::array<int, 6> opposite_face{1, 0, 4, 5, 2, 3};
+
+/// Whether the set of faces `shared` (bit f = faces[f]) is a disk: 1 to 5
+/// faces, connected, and not the 4 faces around an axis. These are the six
+/// ways a hexahedron of a shelling meets the ones before it (thesis,
+/// Figure 32: 1 face, 2 adjacent faces, 3 around a vertex, 3 in a row, 4,
+/// 5), and the six patterns of a quad flip.
+constexpr bool faces_form_disk(unsigned shared) {
+  const int n = std::popcount(shared);
+  if (n == 0 || n == 6) return false;
+  if (n == 2) return !(shared & (1u << opposite_face[std::countr_zero(shared)]));
+  if (n == 4) {
+    // The complement is 2 faces: a disk iff they are adjacent.
+    const unsigned c = ~shared & 63u;
+    return !(c & (1u << opposite_face[std::countr_zero(c)]));
+  }
+  return true;  // 1, 3 or 5 faces of a cube are always a disk
+}
 
 }  // namespace hexcp::cube

@@ -106,30 +106,6 @@ TopologyReport check_topology(const std::vector<Quad>& boundary_quads,
   return r;
 }
 
-namespace {
-
-/// Whether the set of cube faces `shared` (bit f = cube::faces[f]) is a
-/// disk: 1 to 5 faces, connected, and not the 4 faces around an axis.
-bool faces_form_disk(unsigned shared) {
-  const int n = std::popcount(shared);
-  if (n == 0 || n == 6) return false;
-  // Opposite faces: (0,1), (2,4), (3,5) in cube::faces order.
-  const int opposite[6] = {1, 0, 4, 5, 2, 3};
-  if (n == 2) {
-    const int a = std::countr_zero(shared);
-    return !(shared & (1u << opposite[a]));
-  }
-  if (n == 4) {
-    // The complement is 2 faces: a disk iff they are adjacent.
-    const unsigned c = ~shared & 63u;
-    const int a = std::countr_zero(c);
-    return !(c & (1u << opposite[a]));
-  }
-  return true;  // 1, 3 or 5 faces of a cube are always a disk
-}
-
-}  // namespace
-
 bool ball_by_shelling(const std::vector<Hex>& hexes, long budget) {
   const int nh = static_cast<int>(hexes.size());
   if (nh == 0) return false;
@@ -154,7 +130,7 @@ bool ball_by_shelling(const std::vector<Hex>& hexes, long budget) {
     unsigned shared = 0;
     for (int f = 0; f < 6; ++f)
       if (fcount[face_key(h, f)] > 1) shared |= 1u << f;
-    if (!faces_form_disk(shared)) return false;
+    if (!cube::faces_form_disk(shared)) return false;
     unsigned vin = 0;
     for (int f = 0; f < 6; ++f)
       if (shared & (1u << f))

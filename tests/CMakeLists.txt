@@ -3,7 +3,7 @@ include(doctest)
 file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hexcp_tests main.cpp ${HEXCP_TEST_SOURCES})
 target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcp_tests PRIVATE hexcp_search doctest::doctest)
+target_link_libraries(hexcp_tests PRIVATE hexcp_search hexcp_shelling doctest::doctest)
 target_compile_definitions(hexcp_tests PRIVATE
   HEXCP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEXCP_BINARY="$<TARGET_FILE:hexcp>")

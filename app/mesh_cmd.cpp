@@ -1,0 +1,147 @@
+// hexcp — the command: mesh. One hexahedral mesh of a sphere, by quad
+// flips finished from the table of small shellable boundaries (thesis
+// 5.2.2); with a time limit, the smallest found in that time.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/json.hpp"
+#include "app/search_options.hpp"
+#include "app/shelling_common.hpp"
+#include "mesh/error.hpp"
+#include "mesh/io.hpp"
+#include "shelling/mesh_search.hpp"
+#include "shelling/shell_search.hpp"
+
+namespace hexcp::app {
+
+namespace {
+
+struct MeshRun {
+  std::string file, table_file, out_dir;
+  bool json = false, quiet = false;
+  shell::MeshSearchOptions opt;
+};
+
+bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
+  po::options_description desc("options");
+  desc.add_options()("boundary", po::value(&r->file)->required(), "the quad surface (a sphere)")(
+      "table", po::value(&r->table_file), "the table of small shellable boundaries (hexcp table build)")(
+      "time-limit", po::value(&r->opt.time_limit_s)->default_value(0),
+      "keep the smallest mesh found in S seconds (0: stop at the first)")(
+      "max-hexes,H", po::value(&r->opt.max_hexes)->default_value(0),
+      "only meshes with fewer hexahedra (0: any)")(
+      "max-flips", po::value(&r->opt.max_flips)->default_value(80), "flips of the search at most")(
+      "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
+      "json", "last stdout line: one JSON object with the statistics")(
+      "quiet,q", "no progress and no per-mesh lines");
+  po::positional_options_description pos;
+  pos.add("boundary", 1);
+  po::variables_map vm;
+  if (!parse("mesh", "BOUNDARY [--table FILE] [--time-limit S] [-o DIR] [--json]", args, desc, pos,
+             vm, status))
+    return false;
+  if (r->opt.time_limit_s < 0 || r->opt.max_hexes < 0 || r->opt.max_flips < 1 ||
+      r->opt.max_flips > 4000) {
+    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000\n";
+    *status = exit_usage;
+    return false;
+  }
+  r->json = vm.count("json") > 0;
+  r->quiet = vm.count("quiet") > 0;
+  return true;
+}
+
+void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, std::ostream& human,
+                 const std::string& error, int nb) {
+  const shell::MeshFound* best = st.found.empty() ? nullptr : &st.found.back();
+  if (best)
+    human << (st.interrupted ? "INTERRUPTED; " : "") << "mesh: "
+          << plural(best->hexes.size(), "hexahedron", "hexahedra") << " (" << best->search_hexes
+          << " by flips, " << best->buffer_hexes << " in a buffer layer, " << best->table_hexes
+          << " from the table), " << plural(best->num_vertices - nb, "interior vertex", "interior vertices")
+          << ", found after " << std::fixed << std::setprecision(2) << best->time_s
+          << " s\n";
+  else
+    human << (st.interrupted ? "INTERRUPTED: " : "") << "no mesh found"
+          << (st.exhausted ? " (the search ran out of regions)" : "") << "\n";
+  human << "  " << st.expanded << " regions expanded, " << st.nodes << " kept, " << st.lookups
+        << " table lookups, " << st.hits << " hits (" << st.direct << " finished directly, "
+        << st.buffered << " through a buffer layer), " << st.time_s << " s\n";
+  human.unsetf(std::ios::floatfield);
+  if (!error.empty()) std::cerr << "hexcp mesh: " << error << "\n";
+  if (!r.json) return;
+  Json j;
+  j.boolean("found", best != nullptr);
+  if (best)
+    j.num("hexes", static_cast<long long>(best->hexes.size()))
+        .num("interior_vertices", best->num_vertices - nb)
+        .num("search_hexes", best->search_hexes)
+        .num("buffer_hexes", best->buffer_hexes)
+        .num("table_hexes", best->table_hexes)
+        .real("found_after_s", best->time_s);
+  j.unum("improvements", st.found.size())
+      .unum("expanded", st.expanded)
+      .unum("nodes", st.nodes)
+      .unum("lookups", st.lookups)
+      .unum("hits", st.hits)
+      .boolean("interrupted", st.interrupted)
+      .real("time_s", st.time_s)
+      .str("table", r.table_file)
+      .str("output", r.out_dir);
+  std::cout << j.dump() << std::endl;
+}
+
+}  // namespace
+
+int cmd_mesh(const std::vector<std::string>& args) {
+  MeshRun r;
+  int status = 0;
+  if (!parse_mesh(args, &r, &status)) return status;
+  std::ostream& human = r.json ? std::cerr : std::cout;
+  QuadMesh boundary;
+  std::unique_ptr<shell::ShellTable> table;
+  try {
+    boundary = QuadMesh::from_data(read_mesh(r.file));
+    shell::require_even_sphere(boundary);
+    if (!r.table_file.empty())
+      table = std::make_unique<shell::ShellTable>(shell::ShellTable::open(r.table_file));
+  } catch (const InputError& e) {
+    std::cerr << "hexcp mesh: " << e.what() << "\n";
+    return exit_usage;
+  }
+  if (!make_output_dir(r.out_dir, "mesh")) return 1;
+  r.opt.table = table.get();
+  std::string error;
+  auto on_found = [&](const shell::MeshFound& m) {
+    std::string why;
+    if (!valid_ball_mesh(boundary, m.hexes, m.num_vertices, &why)) {
+      error = "a mesh found failed its check (" + why + "); please report it";
+      return;
+    }
+    if (!r.out_dir.empty() &&
+        !write_checked_mesh(boundary, m.hexes, m.num_vertices,
+                            (std::filesystem::path(r.out_dir) / "mesh.mesh").string(), &why))
+      error = why;
+    if (!r.quiet && !r.json)
+      std::cerr << "  " << std::fixed << std::setprecision(2) << m.time_s << " s: a mesh of "
+                << plural(m.hexes.size(), "hexahedron", "hexahedra") << "\n";
+  };
+  InterruptGuard guard;
+  r.opt.interrupt = InterruptGuard::flag();
+  r.opt.progress_every_s = r.quiet ? 0 : 5;
+  const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [](const shell::MeshProgress& p) {
+    std::cerr << "  " << std::fixed << std::setprecision(0) << p.time_s << " s: " << p.expanded
+              << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes
+              << "; next: " << p.self_crossings << " self-crossings, " << p.quads << " quads, "
+              << p.flips << " flips\n";
+  });
+  report_mesh(r, st, human, error, boundary.num_vertices());
+  if (st.interrupted) return InterruptGuard::status();
+  if (!error.empty()) return 1;
+  return st.found.empty() ? 1 : 0;
+}
+
+}  // namespace hexcp::app

@@ -1,0 +1,182 @@
+// hexcp — shelling: finding one mesh with the table, best-first.
+#include "shelling/mesh_search.hpp"
+
+#include <chrono>
+#include <queue>
+#include <unordered_set>
+
+#include "shelling/chords.hpp"
+#include "shelling/shell_search.hpp"
+#include "shelling/state.hpp"
+#include "shelling/table_completion.hpp"
+#include "shelling/table_format.hpp"
+#include "symmetry/canonical_code.hpp"
+
+namespace hexcp::shell {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A region kept: reached from `parent` by flip number `flip` of
+/// find_flips there.
+struct Node {
+  std::int32_t parent;
+  std::uint16_t flip;
+  std::uint16_t depth, self_crossings, quads;
+};
+
+/// The priority of a region: smaller first.
+std::uint64_t score(const Node& n) { return 100ull * n.self_crossings + n.quads + n.depth; }
+
+class BestFirst {
+ public:
+  BestFirst(const QuadMesh& b, const MeshSearchOptions& o, const MeshCallback& cb,
+            const MeshProgressCallback& pcb)
+      : boundary_(b), opt_(o), on_found_(cb), on_progress_(pcb), start_(Clock::now()),
+        last_progress_(start_), best_(o.max_hexes > 0 ? o.max_hexes : 0) {}
+
+  MeshSearchStats run() {
+    ShellState root(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
+    keep(root, -1, 0);
+    while (!queue_.empty() && !should_stop()) {
+      const std::int32_t id = queue_.top().second;
+      queue_.pop();
+      expand(id);
+    }
+    stats_.exhausted = queue_.empty() && !stopped_;
+    stats_.time_s = seconds();
+    return stats_;
+  }
+
+ private:
+  const QuadMesh& boundary_;
+  MeshSearchOptions opt_;
+  const MeshCallback& on_found_;
+  const MeshProgressCallback& on_progress_;
+  Clock::time_point start_, last_progress_;
+  int best_;
+  bool stopped_ = false;
+  MeshSearchStats stats_;
+  std::vector<Node> nodes_;
+  std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
+                      std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>
+      queue_;
+  std::unordered_set<std::uint64_t> seen_;
+  sym::Canonizer canonizer_;
+  std::vector<std::uint8_t> code_;
+  std::vector<int> canon_, path_;
+  std::vector<Flip> flips_;
+
+  int capacity() const {
+    const int table = opt_.table ? 4 * opt_.table->levels() : 0;
+    return boundary_.num_vertices() + 4 * opt_.max_flips + table + 8;
+  }
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  bool should_stop() {
+    if (stopped_) return true;
+    if (opt_.interrupt && opt_.interrupt->load()) stats_.interrupted = stopped_ = true;
+    const double t = seconds();
+    if (opt_.time_limit_s > 0 && t >= opt_.time_limit_s) stopped_ = true;
+    if (on_progress_ && opt_.progress_every_s > 0 &&
+        std::chrono::duration<double>(Clock::now() - last_progress_).count() >= opt_.progress_every_s) {
+      last_progress_ = Clock::now();
+      const Node& n = nodes_[queue_.empty() ? 0 : queue_.top().second];
+      on_progress_({stats_.expanded, stats_.nodes, stats_.hits, n.self_crossings, n.quads, n.depth,
+                    best_ > 0 ? best_ : -1, t});
+    }
+    return stopped_;
+  }
+
+  void found(std::vector<Hex> hexes, int num_vertices, int buffer, int table) {
+    const int n = static_cast<int>(hexes.size());
+    if (best_ > 0 && n >= best_) return;
+    best_ = n;
+    MeshFound m{std::move(hexes), num_vertices, n - buffer - table, buffer, table, seconds()};
+    if (on_found_) on_found_(m);
+    stats_.found.push_back(std::move(m));
+    if (opt_.time_limit_s <= 0) stopped_ = true;  // the first is enough
+  }
+
+  /// False if the region was met before; else looks it up in the table
+  /// (and finishes the mesh with it if it is there).
+  bool seen_or_finish(ShellState& state) {
+    const sym::QuadGraph& g = state.graph();
+    code_.resize(sym::Canonizer::code_size(g.num_quads()));
+    canonizer_.canonical(g, code_.data(), &canon_);
+    if (!seen_.insert(table::code_hash(code_.data(), g.num_quads())).second) {
+      ++stats_.repeats;
+      return false;
+    }
+    if (opt_.table && g.num_quads() <= opt_.table->max_quads()) {
+      ++stats_.lookups;
+      const std::int64_t e = opt_.table->find_code(g.num_quads(), code_.data());
+      if (e >= 0) {
+        ++stats_.hits;
+        Completion c = complete_from_table(state, *opt_.table, e, canon_);
+        ++(c.buffer_hexes ? stats_.buffered : stats_.direct);
+        found(std::move(c.hexes), c.num_vertices, c.buffer_hexes, c.table_hexes);
+      }
+    }
+    return true;
+  }
+
+  /// The region of `state` (reached from parent by flip): closed, looked
+  /// up and kept if new.
+  void keep(ShellState& state, std::int32_t parent, int flip) {
+    const sym::QuadGraph& g = state.graph();
+    Flip close;
+    if (find_closing(g, &close) && compatible(close, state.relations())) {
+      std::vector<Hex> m = state.hexes();
+      m.push_back(close.hex);
+      found(std::move(m), state.next_label(), 0, 0);
+    }
+    // Beyond 255 vertices there is no canonical code: no lookup, no
+    // check for repeats.
+    if (g.num_vertices() <= sym::Canonizer::max_vertices && !seen_or_finish(state)) return;
+    if (nodes_.size() >= opt_.max_nodes) return;
+    const Node n{parent, static_cast<std::uint16_t>(flip), static_cast<std::uint16_t>(state.depth()),
+                 static_cast<std::uint16_t>(count_chords(g).self_crossings),
+                 static_cast<std::uint16_t>(g.num_quads())};
+    nodes_.push_back(n);
+    ++stats_.nodes;
+    queue_.push({score(n), static_cast<std::int32_t>(nodes_.size() - 1)});
+  }
+
+  /// Replays the flips from the boundary to region id, then keeps each
+  /// region one more compatible flip reaches.
+  void expand(std::int32_t id) {
+    const Node node = nodes_[id];
+    if (node.depth >= opt_.max_flips || (best_ > 0 && node.depth + 2 >= best_)) return;
+    ++stats_.expanded;
+    path_.clear();
+    for (std::int32_t x = id; nodes_[x].parent >= 0; x = nodes_[x].parent) path_.push_back(nodes_[x].flip);
+    ShellState state(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
+    for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
+      find_flips(state.graph(), state.next_label(), flips_);
+      state.push(flips_[*it]);
+    }
+    find_flips(state.graph(), state.next_label(), flips_);
+    const std::vector<Flip> flips = flips_;
+    for (std::size_t i = 0; i < flips.size() && !stopped_; ++i) {
+      const Flip& f = flips[i];
+      if (f.pattern == Pattern::Close || !state.room_for(f) || !compatible(f, state.relations()))
+        continue;
+      state.push(f);
+      keep(state, id, static_cast<int>(i));
+      state.pop();
+    }
+  }
+};
+
+}  // namespace
+
+MeshSearchStats find_mesh(const QuadMesh& boundary, const MeshSearchOptions& opt,
+                          const MeshCallback& on_found, const MeshProgressCallback& on_progress) {
+  require_even_sphere(boundary);
+  BestFirst s(boundary, opt, on_found, on_progress);
+  return s.run();
+}
+
+}  // namespace hexcp::shell

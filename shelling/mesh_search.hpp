@@ -1,0 +1,74 @@
+// hexcp — shelling: finding one mesh of a hard boundary with the table
+// (thesis, 5.2.2): the shelling search of Algorithm 4, stopped as soon as
+// the region left is a boundary of the table, which then finishes it
+// (shelling/table_completion.hpp).
+//
+// Best-first rather than depth-first: the partial meshes met are kept as
+// (parent, flip) and the next one expanded is the one whose region has the
+// fewest self-crossing quads (shelling/chords.hpp; weight 100), then the
+// fewest quads and flips (weight 1 each). The table's boundaries have
+// almost no self-crossings, so this walks towards them; the quads count
+// because a buffer layer costs one hexahedron per quad. A region met before
+// (up to isomorphism: the 64-bit hash of its canonical code) is not kept
+// again: a heuristic (the partial meshes around it differ), which can only
+// lose meshes, never make one invalid. At every region kept: closed if it
+// is a cube, looked up in the table. Every mesh returned is a valid mesh of
+// the 3-ball: flips keep shellings, and a completion is one. With a time
+// limit the search keeps the smallest mesh found until then (regions whose
+// flips alone reach that size are dropped); without one it stops at the
+// first. Memory: about 70 bytes per region kept, at most `max_nodes`.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mesh/quad_mesh.hpp"
+#include "shelling/table.hpp"
+
+namespace hexcp::shell {
+
+struct MeshSearchOptions {
+  const ShellTable* table = nullptr;  ///< none: only closed cubes end a branch
+  int max_flips = 80;                 ///< flips of the search at most
+  int max_hexes = 0;                  ///< keep only meshes with fewer (0: no bound)
+  std::uint64_t max_nodes = 30000000; ///< regions kept at most
+  double time_limit_s = 0;            ///< 0: stop at the first mesh
+  const std::atomic<bool>* interrupt = nullptr;
+  double progress_every_s = 0;
+};
+
+struct MeshFound {
+  std::vector<Hex> hexes;
+  int num_vertices = 0;  ///< labels 0..num_vertices-1, the boundary's first
+  int search_hexes = 0, buffer_hexes = 0, table_hexes = 0;
+  double time_s = 0;     ///< when it was found
+};
+
+struct MeshSearchStats {
+  std::uint64_t expanded = 0;  ///< regions whose flips were tried
+  std::uint64_t nodes = 0;     ///< regions kept
+  std::uint64_t lookups = 0, hits = 0, direct = 0, buffered = 0, repeats = 0;
+  bool exhausted = false;   ///< no region left to expand
+  bool interrupted = false;
+  double time_s = 0;
+  std::vector<MeshFound> found;  ///< each mesh better than the ones before
+};
+
+struct MeshProgress {
+  std::uint64_t expanded = 0, nodes = 0, hits = 0;
+  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last
+  int best_hexes = -1;
+  double time_s = 0;
+};
+
+using MeshCallback = std::function<void(const MeshFound&)>;
+using MeshProgressCallback = std::function<void(const MeshProgress&)>;
+
+/// Throws InputError unless `boundary` is one sphere with an even number of quads.
+MeshSearchStats find_mesh(const QuadMesh& boundary, const MeshSearchOptions& opt,
+                          const MeshCallback& on_found = {},
+                          const MeshProgressCallback& on_progress = {});
+
+}  // namespace hexcp::shell

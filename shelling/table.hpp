@@ -1,0 +1,132 @@
+// hexcp — shelling: the table of small shellable boundaries (thesis,
+// 5.2.1, Algorithm 8, Table 5.1).
+//
+// Build: breadth-first over quad flips from the cube. A boundary of level
+// k is the surface of a shellable mesh of k hexahedra; its children are
+// the surfaces obtained by gluing one more hexahedron onto it (a flip on
+// the surface oriented into the mesh) that is compatible with that mesh
+// (the E / D_Q / D_H rules and no pinched edge: shelling/flips.hpp). A
+// child already in the table is dropped, so each boundary keeps the first
+// shelling found (the thesis's greedy construction, exact for n <= 10 by
+// its check). Only the relations between the vertices of a boundary matter
+// for later flips (every new hexahedron uses surface vertices and new
+// ones), so a boundary of the last level carries just those pairs that
+// its own quads do not imply.
+//
+// Equality is the canonical code (symmetry/canonical_code.hpp, a complete
+// invariant: one hash and one memcmp), in place of the thesis's signature
+// and pairwise isomorphism tests.
+//
+// File (version 1, little-endian): a 64-byte header (magic "HEXCPTB1",
+// version, levels, quad range, entries, CRC-32 of the header and of the
+// rest), then per level the number of boundaries first found at it, then
+// per number of quads q a group of records sorted by code: code (2(q-1)
+// bytes), parent (u32: q << 26 | index, all ones for the cube), flip (u16:
+// the index of the flip in find_flips on the parent as decoded), level
+// (u8). A boundary's shelling is replayed from the cube along its parents;
+// each step recomputes the child's code and checks it against the record.
+// The reader maps the file, checks the checksums before anything else, and
+// finds a boundary by binary search in its group. A table of n levels
+// can be extended to more: its last level's meshes are replayed.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/types.hpp"
+#include "symmetry/quad_graph.hpp"
+
+namespace hexcp::shell {
+
+/// The largest number of levels a table may have (vertex labels of the
+/// surfaces and of the flips on them stay below 64).
+inline constexpr int max_table_levels = 13;
+
+struct TableLevelStats {
+  int level = 0;
+  std::uint64_t boundaries = 0;  ///< first found at this level
+  std::uint64_t candidates = 0;  ///< compatible flips tried from the level before
+  double time_s = 0;
+};
+
+using TableProgress = std::function<void(const TableLevelStats&, std::uint64_t expanded,
+                                         std::uint64_t to_expand)>;
+
+class ShellTable;
+
+class TableBuilder {
+ public:
+  /// With allow_pinches, flips that pinch the mesh along an edge are kept
+  /// too (compatible_allowing_pinches): not shellings; for comparing counts.
+  explicit TableBuilder(bool allow_pinches = false, bool exact = false);
+  ~TableBuilder();
+  TableBuilder(TableBuilder&&) noexcept;
+  /// Levels 1 (the cube) .. levels_done() so far.
+  int levels_done() const;
+  /// Starts again from a table (its levels are kept; its last level's
+  /// meshes are rebuilt by replaying their shellings).
+  void resume_from(const ShellTable& t);
+  /// Builds the levels up to max_levels; false if stopped by `interrupt`
+  /// (the levels completed are kept). `progress` is called now and then
+  /// while a level grows and once at its end.
+  bool run(int max_levels, const std::atomic<bool>* interrupt = nullptr,
+           const TableProgress& progress = {});
+  const std::vector<TableLevelStats>& level_stats() const;
+  std::uint64_t size() const;
+  /// Writes the table of the levels done (atomically).
+  void write(const std::string& path) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class ShellTable {
+ public:
+  ShellTable();
+  ~ShellTable();
+  ShellTable(ShellTable&&) noexcept;
+  ShellTable& operator=(ShellTable&&) noexcept;
+  /// Maps and checks a table file; throws InputError naming the file and
+  /// the damage (not a table, another version, cut short, bad checksum).
+  static ShellTable open(const std::string& path);
+
+  int levels() const;
+  std::uint64_t size() const;
+  std::uint64_t file_bytes() const;
+  int min_quads() const { return 6; }
+  int max_quads() const;
+  /// Boundaries first found at level k (1-based), and at most k.
+  std::uint64_t at_level(int k) const;
+  std::uint64_t up_to_level(int k) const;
+  /// Boundaries with q quads.
+  std::uint64_t with_quads(int q) const;
+
+  /// The entry of the surface g (-1 if absent); canon (if given) gets the
+  /// canonical label of each local vertex of g.
+  std::int64_t find(const sym::QuadGraph& g, std::vector<int>* canon = nullptr) const;
+  /// The entry with this canonical code of a surface of nq quads, or -1.
+  std::int64_t find_code(int nq, const std::uint8_t* code) const;
+  int level(std::int64_t entry) const;
+  /// The entry's surface over its canonical labels, oriented into its mesh.
+  std::vector<Quad> surface(std::int64_t entry) const;
+  /// The entry's stored shelling: hexahedra over labels 0..V-1 (the
+  /// surface's canonical labels) and V.. (interior; *num_vertices gets
+  /// the total), in the table's order (the cube first). Throws InputError
+  /// if the table is inconsistent.
+  std::vector<Hex> mesh(std::int64_t entry, int* num_vertices) const;
+  const std::string& path() const;
+
+  struct Group;
+  struct Data;
+
+ private:
+  friend class TableBuilder;
+  std::unique_ptr<Data> d_;
+};
+
+}  // namespace hexcp::shell

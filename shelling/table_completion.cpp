@@ -1,0 +1,117 @@
+// hexcp — shelling: finishing a region from the table.
+#include "shelling/table_completion.hpp"
+
+namespace hexcp::shell {
+
+namespace {
+
+Hex mirrored(const Hex& h) { return {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]}; }
+
+/// The stored mesh over the region's labels: surface label c goes to
+/// onto[c], interior labels to first_interior, first_interior + 1, ...;
+/// mirrored if needed so that its outward boundary runs as `region` does.
+std::vector<Hex> stored_onto(const std::vector<Hex>& stored, int nv, const std::vector<int>& onto,
+                             int first_interior, const std::vector<Quad>& region) {
+  std::vector<Hex> out = stored;
+  for (Hex& h : out)
+    for (int& v : h) v = v < nv ? onto[v] : first_interior + (v - nv);
+  // The table's surface is oriented into its mesh and starts with the quad
+  // (0, 1, 2, 3): its mesh's outward boundary runs 1 -> 0 there. The
+  // region's quad on those 4 vertices must run that way too.
+  bool region_runs_0_1 = false;
+  for (const Quad& q : region) {
+    int on = 0;
+    for (int v : q) on += v == onto[0] || v == onto[1] || v == onto[2] || v == onto[3];
+    if (on != 4) continue;
+    for (int i = 0; i < 4; ++i)
+      if (q[i] == onto[0] && q[(i + 1) & 3] == onto[1]) region_runs_0_1 = true;
+  }
+  if (region_runs_0_1)
+    for (Hex& h : out) h = mirrored(h);
+  return out;
+}
+
+/// The stored hexahedra as flips from the state, outermost first; false
+/// (the state restored) if one is refused.
+bool insert_directly(ShellState& state, const std::vector<Hex>& hexes) {
+  int pushed = 0;
+  bool ok = true;
+  for (auto it = hexes.rbegin(); it != hexes.rend() && ok; ++it) {
+    Flip f;
+    ok = flip_for_hex(state.graph(), *it, [&](int v) { return !state.used(v); }, &f) &&
+         compatible(f, state.relations());
+    if (ok) state.push(f), ++pushed;
+  }
+  ok = ok && state.surface().empty();
+  return ok;
+}
+
+/// Flips down the table's levels to a closed cube, each compatible with
+/// the partial mesh; true with the state holding the whole mesh.
+bool descend(ShellState& state, const ShellTable& table, int level, int& budget) {
+  Flip f;
+  if (find_closing(state.graph(), &f) && compatible(f, state.relations())) {
+    state.push(f);
+    return true;
+  }
+  if (--budget < 0 || level <= 1) return false;
+  std::vector<Flip> flips;
+  find_flips(state.graph(), state.next_label(), flips);
+  for (const Flip& c : flips) {
+    if (c.pattern == Pattern::Close || !state.room_for(c) || !compatible(c, state.relations())) continue;
+    state.push(c);
+    const std::int64_t e = table.find(state.graph());
+    if (e >= 0 && table.level(e) < level && descend(state, table, table.level(e), budget)) return true;
+    state.pop();
+    if (budget < 0) return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+Completion complete_from_table(ShellState& state, const ShellTable& table, std::int64_t entry,
+                               const std::vector<int>& canon, int descent_budget) {
+  const sym::QuadGraph& g = state.graph();
+  const int nv = g.num_vertices();
+  std::vector<int> onto(nv);
+  for (int v = 0; v < nv; ++v) onto[canon[v]] = g.label(v);
+  int table_vertices = 0;
+  const std::vector<Hex> stored = table.mesh(entry, &table_vertices);
+  const std::vector<Quad> region = state.surface();
+  Completion c;
+  c.table_hexes = static_cast<int>(stored.size());
+  const int depth = state.depth();
+  const int first = state.next_label();
+  const bool fits = first + (table_vertices - nv) <= state.capacity();
+  const int before = static_cast<int>(state.hexes().size());
+  if ((fits && insert_directly(state, stored_onto(stored, nv, onto, first, region))) ||
+      (state.pop_to(depth), descend(state, table, table.level(entry), descent_budget))) {
+    c.hexes = state.hexes();
+    c.table_hexes = static_cast<int>(c.hexes.size()) - before;
+    c.num_vertices = state.next_label();
+    state.pop_to(depth);
+    return c;
+  }
+  state.pop_to(depth);
+  // The buffer layer: vertex v of the region gets a copy first + local(v).
+  c.hexes = state.hexes();
+  std::vector<int> copy_of(nv);
+  for (int v = 0; v < nv; ++v) copy_of[v] = first + v;
+  std::vector<Quad> inner;
+  for (const Quad& q : region) {
+    Quad in;
+    for (int i = 0; i < 4; ++i) in[i] = copy_of[g.local(q[i])];
+    c.hexes.push_back({in[0], in[1], in[2], in[3], q[0], q[1], q[2], q[3]});
+    inner.push_back(in);
+  }
+  c.buffer_hexes = static_cast<int>(region.size());
+  std::vector<int> onto_copy(nv);
+  for (int v = 0; v < nv; ++v) onto_copy[canon[v]] = copy_of[v];
+  const std::vector<Hex> inside = stored_onto(stored, nv, onto_copy, first + nv, inner);
+  c.hexes.insert(c.hexes.end(), inside.begin(), inside.end());
+  c.num_vertices = first + nv + (table_vertices - nv);
+  return c;
+}
+
+}  // namespace hexcp::shell

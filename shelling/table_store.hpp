@@ -1,0 +1,54 @@
+// hexcp — shelling: the table's records while it is built: one group of
+// fixed-size records per number of quads, in insertion order (chunks of
+// 2^16 records, so growing never copies), and an open-addressing hash
+// index over the codes. A reference is q << 26 | index in group q.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shelling/table.hpp"
+#include "shelling/table_format.hpp"
+
+namespace hexcp::shell::table {
+
+class Store {
+ public:
+  /// The reference of the boundary with this code, and whether it is new
+  /// (then recorded with parent, flip and level).
+  std::pair<std::uint32_t, bool> insert(int nq, const std::uint8_t* code, std::uint32_t parent,
+                                        int flip, int level);
+  Record record(std::uint32_t ref) const;
+  std::uint64_t size() const { return order_.size(); }
+  /// References in insertion order.
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  /// Keeps the first n boundaries inserted.
+  void truncate(std::uint64_t n);
+  /// Writes the table file (groups sorted by code, parents renumbered).
+  void write(const std::string& path, const std::vector<TableLevelStats>& levels) const;
+
+ private:
+  static constexpr int chunk_bits = 16;
+  struct Group {
+    std::vector<std::unique_ptr<std::uint8_t[]>> chunks;  // not zeroed: pages on first touch
+    std::uint64_t count = 0;
+  };
+  std::vector<Group> groups_;            // by number of quads
+  std::vector<std::uint64_t> slots_;     // (tag << 32) | (ref + 1), 0: empty
+  std::vector<std::uint32_t> order_;
+  std::uint8_t* slot_record(int nq, std::uint64_t index);
+  const std::uint8_t* record_bytes_at(int nq, std::uint64_t index) const;
+  void grow();
+  void sort_groups(int max_q, std::vector<std::vector<std::uint32_t>>& perm,
+                   std::vector<std::vector<std::uint32_t>>& rank) const;
+  void write_group(std::ostream& out, Crc32& crc, int q, const std::vector<std::uint32_t>& perm,
+                   const std::vector<std::vector<std::uint32_t>>& rank) const;
+  void index(std::uint32_t ref, std::uint64_t hash);
+  static std::uint64_t hash(const std::uint8_t* code, int nq);
+};
+
+}  // namespace hexcp::shell::table
