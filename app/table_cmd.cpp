@@ -37,6 +37,7 @@ Json table_json(const shell::ShellTable& t) {
   j.str("file", t.path())
       .num("levels", t.levels())
       .unum("boundaries", t.size())
+      .unum("shadows", t.shadows())
       .nums("at_level", at)
       .nums("up_to_level", up_to)
       .num("min_quads", t.min_quads())
@@ -67,7 +68,7 @@ int table_info(const std::vector<std::string>& args) {
               << " hexahedra, checksums good\n";
     print_levels(std::cout, at, {});
     std::cout << "  " << t.size() << " boundaries of " << t.min_quads() << " to " << t.max_quads()
-              << " quads, " << t.file_bytes() << " bytes (" << std::fixed << std::setprecision(1)
+              << " quads (and " << t.shadows() << " shadow records), " << t.file_bytes() << " bytes (" << std::fixed << std::setprecision(1)
               << double(t.file_bytes()) / double(t.size()) << " bytes per boundary)\n";
     return 0;
   } catch (const InputError& e) {
@@ -79,7 +80,7 @@ int table_info(const std::vector<std::string>& args) {
 struct BuildRun {
   int max_hexes = 0;
   std::string out, from;
-  bool json = false, pinches = false;
+  bool json = false, pinches = false, greedy = false;
 };
 
 bool parse_build(const std::vector<std::string>& args, BuildRun* r, int* status) {
@@ -88,6 +89,7 @@ bool parse_build(const std::vector<std::string>& args, BuildRun* r, int* status)
       "output,o", po::value(&r->out)->required(), "the table file to write")(
       "from", po::value(&r->from), "start from this table (its levels are kept)")(
       "allow-pinches", "keep meshes pinched along an edge too (not shellings; for comparing counts)")(
+      "greedy", "expand only the first mesh found of each boundary (the thesis's Algorithm 8 as written)")(
       "json", "last stdout line: one JSON object");
   po::variables_map vm;
   if (!parse("table build", "--max-hexes n -o FILE [--from FILE]", args, desc, {}, vm, status))
@@ -99,6 +101,7 @@ bool parse_build(const std::vector<std::string>& args, BuildRun* r, int* status)
   }
   r->json = vm.count("json") > 0;
   r->pinches = vm.count("allow-pinches") > 0;
+  r->greedy = vm.count("greedy") > 0;
   return true;
 }
 
@@ -106,7 +109,7 @@ int table_build(const std::vector<std::string>& args) {
   BuildRun r;
   int status = 0;
   if (!parse_build(args, &r, &status)) return status;
-  shell::TableBuilder b(r.pinches);
+  shell::TableBuilder b(r.pinches, r.greedy);
   try {
     if (!r.from.empty()) b.resume_from(shell::ShellTable::open(r.from));
   } catch (const InputError& e) {
@@ -139,13 +142,17 @@ int table_build(const std::vector<std::string>& args) {
   for (const auto& s : b.level_stats()) at.push_back(s.boundaries), times.push_back(s.time_s);
   human << (complete ? "" : "INTERRUPTED: ") << r.out << ": " << t.size()
         << " boundaries shellable with at most " << t.levels() << " hexahedra"
-        << (r.pinches ? " (pinched meshes allowed)" : "") << "\n";
+        << (r.pinches ? " (pinched meshes allowed)" : "") << (r.greedy ? " (greedy)" : "") << ", "
+        << t.shadows() << " shadow records\n";
   print_levels(human, at, times);
   human << "  " << t.file_bytes() << " bytes, " << std::fixed << std::setprecision(1)
         << double(t.file_bytes()) / double(t.size()) << " bytes per boundary\n";
   if (r.json) {
     Json j = table_json(t);
-    j.nums("level_time_s", times).boolean("complete", complete).boolean("allow_pinches", r.pinches);
+    j.nums("level_time_s", times)
+        .boolean("complete", complete)
+        .boolean("allow_pinches", r.pinches)
+        .boolean("greedy", r.greedy);
     std::cout << j.dump() << std::endl;
   }
   return complete ? 0 : InterruptGuard::status();

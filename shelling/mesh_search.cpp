@@ -26,8 +26,6 @@ struct Node {
   std::uint16_t depth, self_crossings, quads;
 };
 
-/// The priority of a region: smaller first.
-std::uint64_t score(const Node& n) { return 100ull * n.self_crossings + n.quads + n.depth; }
 
 class BestFirst {
  public:
@@ -67,6 +65,14 @@ class BestFirst {
   std::vector<std::uint8_t> code_;
   std::vector<int> canon_, path_;
   std::vector<Flip> flips_;
+
+  /// The priority of a region: smaller first; fewer flips among equals.
+  std::uint64_t score(const Node& n) const {
+    const std::uint64_t s = static_cast<std::uint64_t>(opt_.weight_self_crossings) * n.self_crossings +
+                            static_cast<std::uint64_t>(opt_.weight_quads) * n.quads +
+                            static_cast<std::uint64_t>(opt_.weight_flips) * n.depth;
+    return s << 16 | n.depth;
+  }
 
   int capacity() const {
     const int table = opt_.table ? 4 * opt_.table->levels() : 0;
@@ -114,9 +120,11 @@ class BestFirst {
       const std::int64_t e = opt_.table->find_code(g.num_quads(), code_.data());
       if (e >= 0) {
         ++stats_.hits;
-        Completion c = complete_from_table(state, *opt_.table, e, canon_);
-        ++(c.buffer_hexes ? stats_.buffered : stats_.direct);
-        found(std::move(c.hexes), c.num_vertices, c.buffer_hexes, c.table_hexes);
+        Completion c = complete_from_table(state, *opt_.table, e, canon_, best_);
+        if (!c.hexes.empty()) {
+          ++(c.buffer_hexes ? stats_.buffered : stats_.direct);
+          found(std::move(c.hexes), c.num_vertices, c.buffer_hexes, c.table_hexes);
+        }
       }
     }
     return true;

@@ -5,10 +5,13 @@
 //
 // Best-first rather than depth-first: the partial meshes met are kept as
 // (parent, flip) and the next one expanded is the one whose region has the
-// fewest self-crossing quads (shelling/chords.hpp; weight 100), then the
-// fewest quads and flips (weight 1 each). The table's boundaries have
-// almost no self-crossings, so this walks towards them; the quads count
-// because a buffer layer costs one hexahedron per quad. A region met before
+// smallest score: 100 per self-crossing quad (shelling/chords.hpp), 1 per
+// quad, 0 per flip by default, the fewest flips first among equals. The
+// table's boundaries have almost no self-crossings, so this walks towards
+// them; the quads count because the table holds small boundaries and a
+// buffer layer costs one hexahedron per quad. (Measured on the spindle and
+// the pyramid: weighing the flips too finds the first mesh 10-100 times
+// later; docs/shelling.md.) A region met before
 // (up to isomorphism: the 64-bit hash of its canonical code) is not kept
 // again: a heuristic (the partial meshes around it differ), which can only
 // lose meshes, never make one invalid. At every region kept: closed if it
@@ -34,6 +37,9 @@ struct MeshSearchOptions {
   int max_flips = 80;                 ///< flips of the search at most
   int max_hexes = 0;                  ///< keep only meshes with fewer (0: no bound)
   std::uint64_t max_nodes = 30000000; ///< regions kept at most
+  /// The score of a region: these weights times its self-crossing quads,
+  /// its quads and its flips.
+  int weight_self_crossings = 100, weight_quads = 1, weight_flips = 0;
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
   double progress_every_s = 0;

@@ -5,13 +5,19 @@
 // k is the surface of a shellable mesh of k hexahedra; its children are
 // the surfaces obtained by gluing one more hexahedron onto it (a flip on
 // the surface oriented into the mesh) that is compatible with that mesh
-// (the E / D_Q / D_H rules and no pinched edge: shelling/flips.hpp). A
-// child already in the table is dropped, so each boundary keeps the first
-// shelling found (the thesis's greedy construction, exact for n <= 10 by
-// its check). Only the relations between the vertices of a boundary matter
-// for later flips (every new hexahedron uses surface vertices and new
-// ones), so a boundary of the last level carries just those pairs that
-// its own quads do not imply.
+// (the E / D_Q / D_H rules and no pinched edge: shelling/flips.hpp). Only
+// the relations between the vertices of a boundary matter for later flips
+// (every new hexahedron uses surface vertices and new ones), so the search
+// is over states: a boundary and those relations (the pairs its own quads
+// do not imply). Each boundary is recorded once, at the level it is first
+// found, with that shelling; every new state is expanded, so that a
+// boundary found later through another mesh of a known boundary is not
+// lost: the table holds every boundary with a shelling of at most n
+// hexahedra. A state of an already recorded boundary that leads further is
+// kept as a shadow record, the parent of what it leads to. (With `greedy`,
+// the thesis's Algorithm 8 as written: only each boundary's first state is
+// expanded. Measured: the same counts up to n = 9, three boundaries fewer
+// at n = 10 than Table 5.1, which the states give exactly.)
 //
 // Equality is the canonical code (symmetry/canonical_code.hpp, a complete
 // invariant: one hash and one memcmp), in place of the thesis's signature
@@ -21,9 +27,9 @@
 // version, levels, quad range, entries, CRC-32 of the header and of the
 // rest), then per level the number of boundaries first found at it, then
 // per number of quads q a group of records sorted by code: code (2(q-1)
-// bytes), parent (u32: q << 26 | index, all ones for the cube), flip (u16:
-// the index of the flip in find_flips on the parent as decoded), level
-// (u8). A boundary's shelling is replayed from the cube along its parents;
+// bytes), parent (u32: shadow << 31 | q << 25 | index, all ones for the
+// cube), flip (u16: the index of the flip in find_flips on the parent as
+// decoded), level (u8); then the shadow records, in the order found. A boundary's shelling is replayed from the cube along its parents;
 // each step recomputes the child's code and checks it against the record.
 // The reader maps the file, checks the checksums before anything else, and
 // finds a boundary by binary search in its group. A table of n levels
@@ -62,7 +68,8 @@ class TableBuilder {
  public:
   /// With allow_pinches, flips that pinch the mesh along an edge are kept
   /// too (compatible_allowing_pinches): not shellings; for comparing counts.
-  explicit TableBuilder(bool allow_pinches = false, bool exact = false);
+  /// With greedy, only the first state of each boundary is expanded.
+  explicit TableBuilder(bool allow_pinches = false, bool greedy = false);
   ~TableBuilder();
   TableBuilder(TableBuilder&&) noexcept;
   /// Levels 1 (the cube) .. levels_done() so far.
@@ -77,6 +84,7 @@ class TableBuilder {
            const TableProgress& progress = {});
   const std::vector<TableLevelStats>& level_stats() const;
   std::uint64_t size() const;
+  std::uint64_t shadows() const;
   /// Writes the table of the levels done (atomically).
   void write(const std::string& path) const;
 
@@ -97,6 +105,7 @@ class ShellTable {
 
   int levels() const;
   std::uint64_t size() const;
+  std::uint64_t shadows() const;
   std::uint64_t file_bytes() const;
   int min_quads() const { return 6; }
   int max_quads() const;

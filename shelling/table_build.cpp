@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "mesh/hex_pattern.hpp"
 #include "shelling/flips.hpp"
@@ -55,20 +55,52 @@ void surface_rows(const std::vector<Quad>& quads, Word* edges, Word* diagonals) 
 
 }  // namespace
 
+/// States seen: 128-bit hashes of (code, sorted extras) in an open-
+/// addressing table (16 bytes a slot, at most half full). A collision of
+/// both halves (about 2^-100 per pair) could only drop a state.
+class StateSet {
+ public:
+  bool insert(std::uint64_t a, std::uint64_t b) {
+    a |= 1;  // 0 marks an empty slot
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = b & mask;; i = (i + 1) & mask) {
+      if (slots_[i].first == 0) {
+        slots_[i] = {a, b};
+        ++count_;
+        return true;
+      }
+      if (slots_[i].first == a && slots_[i].second == b) return false;
+    }
+  }
+  void clear() { slots_.clear(), count_ = 0; }
+
+ private:
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> slots_;
+  std::size_t count_ = 0;
+  void grow() {
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> old(std::max<std::size_t>(1024, 2 * slots_.size()));
+    old.swap(slots_);
+    count_ = 0;
+    for (const auto& [a, b] : old)
+      if (a) insert(a, b);
+  }
+};
+
 struct TableBuilder::Impl {
   bool allow_pinches = false;
-  bool exact = false;
-  std::unordered_set<std::uint64_t> states[2];  // hashes of (code, extras) seen: two hashes
+  bool greedy = false;
+  StateSet states;
+  /// Whether the state (boundary, extras) is new.
   bool new_state(int nq, const std::uint8_t* code, const std::uint16_t* x, std::size_t n) {
-    std::vector<std::uint16_t> sorted(x, x + n);
-    std::sort(sorted.begin(), sorted.end());
+    sorted_extras.assign(x, x + n);
+    std::sort(sorted_extras.begin(), sorted_extras.end());
     const std::uint64_t a = code_hash(code, nq);
-    const std::uint64_t b = code_hash(reinterpret_cast<const std::uint8_t*>(sorted.data()),
-                                      static_cast<int>(sorted.size()) + 1);
-    const std::uint64_t h1 = a ^ (b * 0x9e3779b97f4a7c15ull), h2 = b ^ (a * 0xc2b2ae3d27d4eb4full);
-    const bool n1 = states[0].insert(h1).second, n2 = states[1].insert(h2).second;
-    return n1 || n2;
+    const std::uint64_t b = code_hash(reinterpret_cast<const std::uint8_t*>(sorted_extras.data()),
+                                      static_cast<int>(sorted_extras.size()) + 1);
+    return states.insert(a ^ (b * 0x9e3779b97f4a7c15ull), b ^ (a * 0xc2b2ae3d27d4eb4full));
   }
+  std::vector<std::uint16_t> sorted_extras;
   Store store;
   std::vector<TableLevelStats> stats;
   std::vector<FrontierEntry> frontier;
@@ -82,8 +114,14 @@ struct TableBuilder::Impl {
   std::vector<std::uint8_t> code;
 
   void add_root();
-  void expand(const FrontierEntry& e, int level, bool keep_extras, std::vector<FrontierEntry>& next,
+  /// Build: record children and keep their new states; Last: the last
+  /// level, record children only; Redo: the children are all recorded
+  /// already (a table read back), find their states again.
+  enum class Mode { Build, Last, Redo };
+  void expand(const FrontierEntry& e, int level, Mode mode, std::vector<FrontierEntry>& next,
               Extras& next_extras, std::uint64_t& candidates);
+  void add_child(const SmallRelations& r, const Flip& f, const FrontierEntry& e, int flip, int level,
+                 Mode mode, std::vector<FrontierEntry>& next, Extras& next_extras);
   void child_extras(const SmallRelations& r, const Flip& f, Extras& out);
   void rebuild_frontier();
   bool frontier_ready = true;
@@ -116,17 +154,34 @@ void replayed_extras(const Replayed& m, Extras& out) {
 }
 
 void TableBuilder::Impl::rebuild_frontier() {
+  // The states up to the level before the last, by replaying the records'
+  // shellings; that level's states are expanded again to find the last
+  // level's (the last level of a table keeps no states of its own).
   const int last = static_cast<int>(stats.size());
   frontier.clear();
   extras.clear();
+  states.clear();
   auto record_of = [this](std::uint32_t ref) { return store.record(ref); };
+  Extras x;
   for (std::uint32_t ref : store.order()) {
-    if (store.record(ref).level() != last) continue;
+    const Record rec = store.record(ref);
+    if (rec.level() >= last && last > 1) continue;
     Replayed m;
     if (!replay(ref, record_of, &m)) throw std::logic_error("table: a shelling does not replay");
-    const std::uint64_t begin = extras.size();
-    replayed_extras(m, extras);
-    frontier.push_back({ref, begin, extras.size()});
+    x.clear();
+    replayed_extras(m, x);
+    new_state(rec.nq, rec.code(), x.data(), x.size());
+    if (rec.level() != std::max(1, last - 1)) continue;
+    frontier.push_back({ref, extras.size(), extras.size() + x.size()});
+    extras.insert(extras.end(), x.begin(), x.end());
+  }
+  if (last > 1) {
+    std::vector<FrontierEntry> next;
+    Extras next_extras;
+    std::uint64_t candidates = 0;
+    for (const FrontierEntry& e : frontier) expand(e, last - 1, Mode::Redo, next, next_extras, candidates);
+    frontier = std::move(next);
+    extras = std::move(next_extras);
   }
   frontier_ready = true;
 }
@@ -175,7 +230,7 @@ void TableBuilder::Impl::child_extras(const SmallRelations& r, const Flip& f, Ex
   }
 }
 
-void TableBuilder::Impl::expand(const FrontierEntry& e, int level, bool keep_extras,
+void TableBuilder::Impl::expand(const FrontierEntry& e, int level, Mode mode,
                                 std::vector<FrontierEntry>& next, Extras& next_extras,
                                 std::uint64_t& candidates) {
   const Record rec = store.record(e.ref);
@@ -191,26 +246,41 @@ void TableBuilder::Impl::expand(const FrontierEntry& e, int level, bool keep_ext
     if (allow_pinches ? !compatible_allowing_pinches(f, r.rel, parent_graph) : !compatible(f, r.rel))
       continue;
     ++candidates;
-    apply_flip(parent_graph, f, child);
-    const int nq = static_cast<int>(child.size());
-    child_graph.build(child);
-    code.resize(code_bytes(nq));
-    canonizer.canonical(child_graph, code.data(), &canon);
-    const auto [ref, fresh] = store.insert(nq, code.data(), e.ref, static_cast<int>(i), level + 1);
-    if ((!fresh && !exact) || !keep_extras) continue;
-    const std::uint64_t begin = next_extras.size();
-    child_extras(r, f, next_extras);
-    if (exact && !new_state(nq, code.data(), next_extras.data() + begin, next_extras.size() - begin)) {
-      next_extras.resize(begin);
-      continue;
-    }
-    next.push_back({ref, begin, next_extras.size()});
+    add_child(r, f, e, static_cast<int>(i), level, mode, next, next_extras);
   }
 }
 
-TableBuilder::TableBuilder(bool allow_pinches, bool exact) : impl_(std::make_unique<Impl>()) {
+/// The boundary after flip f from state e: recorded if new; its state
+/// (with the relations between its vertices) kept for the next level if
+/// new (and, unless greedy, recorded as a shadow when the boundary was
+/// already there, so that its descendants' shellings replay).
+void TableBuilder::Impl::add_child(const SmallRelations& r, const Flip& f, const FrontierEntry& e,
+                                   int flip, int level, Mode mode, std::vector<FrontierEntry>& next,
+                                   Extras& next_extras) {
+  apply_flip(parent_graph, f, child);
+  const int nq = static_cast<int>(child.size());
+  child_graph.build(child);
+  code.resize(code_bytes(nq));
+  canonizer.canonical(child_graph, code.data(), &canon);
+  const auto [ref, fresh] = store.insert(nq, code.data(), e.ref, flip, level + 1);
+  if (mode == Mode::Last || (!fresh && greedy)) return;
+  if (fresh && mode == Mode::Redo) throw std::logic_error("table: a boundary missing from the table read");
+  const Record rec = store.record(ref);
+  const bool first = fresh || (rec.parent() == e.ref && rec.flip() == flip && rec.level() == level + 1);
+  if (mode == Mode::Redo && greedy && !first) return;
+  const std::uint64_t begin = next_extras.size();
+  child_extras(r, f, next_extras);
+  if (!new_state(nq, code.data(), next_extras.data() + begin, next_extras.size() - begin)) {
+    next_extras.resize(begin);
+    return;
+  }
+  const std::uint32_t state = first ? ref : store.insert_shadow(nq, code.data(), e.ref, flip, level + 1);
+  next.push_back({state, begin, next_extras.size()});
+}
+
+TableBuilder::TableBuilder(bool allow_pinches, bool greedy) : impl_(std::make_unique<Impl>()) {
   impl_->allow_pinches = allow_pinches;
-  impl_->exact = exact;
+  impl_->greedy = greedy;
   impl_->add_root();
 }
 TableBuilder::~TableBuilder() = default;
@@ -219,6 +289,7 @@ TableBuilder::TableBuilder(TableBuilder&&) noexcept = default;
 int TableBuilder::levels_done() const { return static_cast<int>(impl_->stats.size()); }
 const std::vector<TableLevelStats>& TableBuilder::level_stats() const { return impl_->stats; }
 std::uint64_t TableBuilder::size() const { return impl_->store.size(); }
+std::uint64_t TableBuilder::shadows() const { return impl_->store.shadows(); }
 
 bool TableBuilder::run(int max_levels, const std::atomic<bool>* interrupt,
                        const TableProgress& progress) {
@@ -229,17 +300,18 @@ bool TableBuilder::run(int max_levels, const std::atomic<bool>* interrupt,
   while (levels_done() < max_levels) {
     const auto start = std::chrono::steady_clock::now();
     const int level = levels_done();
-    const bool keep = level + 1 < max_levels;
+    const Impl::Mode mode = level + 1 < max_levels ? Impl::Mode::Build : Impl::Mode::Last;
     std::vector<FrontierEntry> next;
     Extras next_extras;
     TableLevelStats st{level + 1, 0, 0, 0};
-    const std::uint64_t before = m.store.size();
+    const std::uint64_t before = m.store.size(), records = m.store.order().size();
     for (std::size_t i = 0; i < m.frontier.size(); ++i) {
       if (interrupt && interrupt->load()) {
-        m.store.truncate(before);
+        m.store.truncate(records);  // the level's states are forgotten: rebuilt if run again
+        m.frontier_ready = false;
         return false;
       }
-      m.expand(m.frontier[i], level, keep, next, next_extras, st.candidates);
+      m.expand(m.frontier[i], level, mode, next, next_extras, st.candidates);
       if (progress && (i & 0xffff) == 0xffff) {
         st.boundaries = m.store.size() - before;
         progress(st, i + 1, m.frontier.size());
@@ -251,7 +323,7 @@ bool TableBuilder::run(int max_levels, const std::atomic<bool>* interrupt,
     const std::uint64_t expanded = m.frontier.size();
     m.frontier = std::move(next);
     m.extras = std::move(next_extras);
-    m.frontier_ready = keep;
+    m.frontier_ready = mode == Impl::Mode::Build;
     if (progress) progress(st, expanded, expanded);
   }
   return true;
@@ -260,36 +332,36 @@ bool TableBuilder::run(int max_levels, const std::atomic<bool>* interrupt,
 void TableBuilder::write(const std::string& path) const { impl_->store.write(path, impl_->stats); }
 
 void TableBuilder::resume_from(const ShellTable& t) {
-  // The original order of discovery: level by level, by the parent's
-  // position at its level, then by flip. Inserting in that order gives
-  // every boundary the reference it had when the table was built.
+  // The original order of discovery: level by level, by the parent
+  // state's position at its level, then by flip. Inserting in that order
+  // gives every record the reference it had when the table was built.
   const ShellTable::Data& d = *t.d_;
-  std::vector<std::vector<std::uint32_t>> at(t.levels() + 1), position(d.groups.size()),
-      new_ref(d.groups.size());
-  for (int q = 6; q < static_cast<int>(d.groups.size()); ++q) {
-    position[q].assign(d.groups[q].count, 0);
-    new_ref[q].assign(d.groups[q].count, no_parent);
-    for (std::uint64_t i = 0; i < d.groups[q].count; ++i) {
-      const int l = d.record(make_ref(q, i)).level();
-      if (l < 1 || l > t.levels()) d.fail("damaged: a boundary of level " + std::to_string(l));
-      at[l].push_back(make_ref(q, i));
-    }
+  std::vector<std::vector<std::uint32_t>> at(t.levels() + 1);
+  std::unordered_map<std::uint32_t, std::uint32_t> position, new_ref;
+  for (bool shadow : {false, true}) {
+    const auto& family = shadow ? d.shadows : d.groups;
+    for (int q = 6; q < static_cast<int>(family.size()); ++q)
+      for (std::uint64_t i = 0; i < family[q].count; ++i) {
+        const std::uint32_t ref = make_ref(q, i, shadow);
+        const int l = d.record(ref).level();
+        if (l < 1 || l > t.levels()) d.fail("damaged: a record of level " + std::to_string(l));
+        at[l].push_back(ref);
+      }
   }
-  auto pos = [&](std::uint32_t r) { return position[ref_quads(r)][ref_index(r)]; };
   Store fresh;
   for (int l = 1; l <= t.levels(); ++l) {
     std::sort(at[l].begin(), at[l].end(), [&](std::uint32_t a, std::uint32_t b) {
       const Record ra = d.record(a), rc = d.record(b);
       if (l == 1) return a < b;
-      return std::pair(pos(ra.parent()), ra.flip()) < std::pair(pos(rc.parent()), rc.flip());
+      return std::pair(position.at(ra.parent()), ra.flip()) < std::pair(position.at(rc.parent()), rc.flip());
     });
     for (std::size_t k = 0; k < at[l].size(); ++k) {
       const std::uint32_t r = at[l][k];
       const Record rec = d.record(r);
-      position[ref_quads(r)][ref_index(r)] = static_cast<std::uint32_t>(k);
-      const std::uint32_t parent =
-          rec.parent() == no_parent ? no_parent : new_ref[ref_quads(rec.parent())][ref_index(rec.parent())];
-      new_ref[ref_quads(r)][ref_index(r)] = fresh.insert(rec.nq, rec.code(), parent, rec.flip(), l).first;
+      position[r] = static_cast<std::uint32_t>(k);
+      const std::uint32_t parent = rec.parent() == no_parent ? no_parent : new_ref.at(rec.parent());
+      new_ref[r] = ref_is_shadow(r) ? fresh.insert_shadow(rec.nq, rec.code(), parent, rec.flip(), l)
+                                    : fresh.insert(rec.nq, rec.code(), parent, rec.flip(), l).first;
     }
   }
   if (fresh.size() == 0 || std::memcmp(fresh.record(fresh.order()[0]).code(),

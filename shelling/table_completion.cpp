@@ -32,86 +32,104 @@ std::vector<Hex> stored_onto(const std::vector<Hex>& stored, int nv, const std::
 }
 
 /// The stored hexahedra as flips from the state, outermost first; false
-/// (the state restored) if one is refused.
+/// if one is refused (the caller pops back).
 bool insert_directly(ShellState& state, const std::vector<Hex>& hexes) {
-  int pushed = 0;
   bool ok = true;
   for (auto it = hexes.rbegin(); it != hexes.rend() && ok; ++it) {
     Flip f;
     ok = flip_for_hex(state.graph(), *it, [&](int v) { return !state.used(v); }, &f) &&
          compatible(f, state.relations());
-    if (ok) state.push(f), ++pushed;
+    if (ok) state.push(f);
   }
-  ok = ok && state.surface().empty();
-  return ok;
+  return ok && state.surface().empty();
 }
 
-/// Flips down the table's levels to a closed cube, each compatible with
-/// the partial mesh; true with the state holding the whole mesh.
-bool descend(ShellState& state, const ShellTable& table, int level, int& budget) {
+/// A shelling of the region of at most `left` hexahedra, each flip
+/// compatible with the partial mesh and leaving a region the table knows
+/// within what is left (a cube closes it); true with the state holding the
+/// whole mesh. At most `budget` regions visited.
+bool descend(ShellState& state, const ShellTable& table, int left, int& budget) {
   Flip f;
   if (find_closing(state.graph(), &f) && compatible(f, state.relations())) {
     state.push(f);
     return true;
   }
-  if (--budget < 0 || level <= 1) return false;
+  if (--budget < 0 || left <= 1) return false;
   std::vector<Flip> flips;
   find_flips(state.graph(), state.next_label(), flips);
   for (const Flip& c : flips) {
     if (c.pattern == Pattern::Close || !state.room_for(c) || !compatible(c, state.relations())) continue;
     state.push(c);
     const std::int64_t e = table.find(state.graph());
-    if (e >= 0 && table.level(e) < level && descend(state, table, table.level(e), budget)) return true;
+    if (e >= 0 && table.level(e) <= left - 1 && descend(state, table, left - 1, budget)) return true;
     state.pop();
     if (budget < 0) return false;
   }
   return false;
 }
 
+/// The stored shelling straight in, or a descent; false if neither.
+bool without_buffer(ShellState& state, const ShellTable& table, std::int64_t entry,
+                    const std::vector<Hex>& placed, int left, int budget) {
+  const int depth = state.depth();
+  if (static_cast<int>(placed.size()) <= left && insert_directly(state, placed)) return true;
+  state.pop_to(depth);
+  if (descend(state, table, std::min(left, table.level(entry) + 2), budget)) return true;
+  state.pop_to(depth);
+  return false;
+}
+
+/// The buffer layer around the region and the stored shelling inside.
+Completion with_buffer(ShellState& state, const std::vector<Hex>& stored, int table_vertices,
+                       const std::vector<int>& canon) {
+  const sym::QuadGraph& g = state.graph();
+  const int nv = g.num_vertices(), first = state.next_label();
+  Completion c;
+  c.hexes = state.hexes();
+  std::vector<Quad> inner;
+  for (const Quad& q : state.surface()) {
+    Quad in;
+    for (int i = 0; i < 4; ++i) in[i] = first + g.local(q[i]);  // vertex v's copy
+    c.hexes.push_back({in[0], in[1], in[2], in[3], q[0], q[1], q[2], q[3]});
+    inner.push_back(in);
+  }
+  c.buffer_hexes = static_cast<int>(inner.size());
+  std::vector<int> onto_copy(nv);
+  for (int v = 0; v < nv; ++v) onto_copy[canon[v]] = first + v;
+  const std::vector<Hex> inside = stored_onto(stored, nv, onto_copy, first + nv, inner);
+  c.hexes.insert(c.hexes.end(), inside.begin(), inside.end());
+  c.table_hexes = static_cast<int>(inside.size());
+  c.num_vertices = first + table_vertices;
+  return c;
+}
+
 }  // namespace
 
 Completion complete_from_table(ShellState& state, const ShellTable& table, std::int64_t entry,
-                               const std::vector<int>& canon, int descent_budget) {
+                               const std::vector<int>& canon, int bound, int descent_budget) {
+  const int have = static_cast<int>(state.hexes().size());
+  const int left = bound > 0 ? bound - 1 - have : 1 << 20;  // hexahedra a completion may add
+  if (left < 1) return {};
   const sym::QuadGraph& g = state.graph();
   const int nv = g.num_vertices();
-  std::vector<int> onto(nv);
-  for (int v = 0; v < nv; ++v) onto[canon[v]] = g.label(v);
   int table_vertices = 0;
   const std::vector<Hex> stored = table.mesh(entry, &table_vertices);
-  const std::vector<Quad> region = state.surface();
-  Completion c;
-  c.table_hexes = static_cast<int>(stored.size());
+  std::vector<int> onto(nv);
+  for (int v = 0; v < nv; ++v) onto[canon[v]] = g.label(v);
   const int depth = state.depth();
-  const int first = state.next_label();
-  const bool fits = first + (table_vertices - nv) <= state.capacity();
-  const int before = static_cast<int>(state.hexes().size());
-  if ((fits && insert_directly(state, stored_onto(stored, nv, onto, first, region))) ||
-      (state.pop_to(depth), descend(state, table, table.level(entry), descent_budget))) {
+  std::vector<Hex> placed;
+  if (state.next_label() + (table_vertices - nv) <= state.capacity())
+    placed = stored_onto(stored, nv, onto, state.next_label(), state.surface());
+  if (without_buffer(state, table, entry, placed, left, descent_budget)) {
+    Completion c;
     c.hexes = state.hexes();
-    c.table_hexes = static_cast<int>(c.hexes.size()) - before;
+    c.table_hexes = static_cast<int>(c.hexes.size()) - have;
     c.num_vertices = state.next_label();
     state.pop_to(depth);
     return c;
   }
-  state.pop_to(depth);
-  // The buffer layer: vertex v of the region gets a copy first + local(v).
-  c.hexes = state.hexes();
-  std::vector<int> copy_of(nv);
-  for (int v = 0; v < nv; ++v) copy_of[v] = first + v;
-  std::vector<Quad> inner;
-  for (const Quad& q : region) {
-    Quad in;
-    for (int i = 0; i < 4; ++i) in[i] = copy_of[g.local(q[i])];
-    c.hexes.push_back({in[0], in[1], in[2], in[3], q[0], q[1], q[2], q[3]});
-    inner.push_back(in);
-  }
-  c.buffer_hexes = static_cast<int>(region.size());
-  std::vector<int> onto_copy(nv);
-  for (int v = 0; v < nv; ++v) onto_copy[canon[v]] = copy_of[v];
-  const std::vector<Hex> inside = stored_onto(stored, nv, onto_copy, first + nv, inner);
-  c.hexes.insert(c.hexes.end(), inside.begin(), inside.end());
-  c.num_vertices = first + nv + (table_vertices - nv);
-  return c;
+  if (g.num_quads() + static_cast<int>(stored.size()) > left) return {};
+  return with_buffer(state, stored, table_vertices, canon);
 }
 
 }  // namespace hexcp::shell

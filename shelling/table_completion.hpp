@@ -7,9 +7,10 @@
 // faces, Figure 37): so each is first tried as a flip from the state, in
 // the reverse of the stored order (the outermost first), with the same
 // compatibility rules as the search. If one is refused, other shellings
-// that the table knows are tried (a descent: flips from the state whose
-// region is a boundary of a lower level, down to a cube, each compatible
-// with the partial mesh; `descent_budget` nodes at most). Failing both, a
+// that the table knows are tried (a descent: flips from the state, each
+// compatible with the partial mesh and leaving a region the table can
+// finish within the hexahedra left, down to a cube; up to 2 more than the
+// stored shelling, `descent_budget` regions at most). Failing both, a
 // buffer layer is used: a copy of the surface with new vertices, one
 // hexahedron between each quad and its copy, and the stored shelling
 // inside the copy.
@@ -34,9 +35,11 @@ struct Completion {
 };
 
 /// Completes the region of `state` (whose surface is table entry `entry`,
-/// canon = the canonical label of each local vertex of state.graph()).
-/// The state is left as it was.
+/// canon = the canonical label of each local vertex of state.graph())
+/// with fewer than `bound` hexahedra in all (0: any); no hexahedra if it
+/// cannot. The state is left as it was.
 Completion complete_from_table(ShellState& state, const ShellTable& table, std::int64_t entry,
-                               const std::vector<int>& canon, int descent_budget = 200);
+                               const std::vector<int>& canon, int bound = 0,
+                               int descent_budget = 200);
 
 }  // namespace hexcp::shell

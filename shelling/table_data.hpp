@@ -24,13 +24,21 @@ struct ShellTable::Data {
   std::size_t bytes = 0;
   table::Header header{};
   std::vector<std::uint64_t> level_counts;
-  std::vector<Group> groups;  // by number of quads
+  std::vector<Group> groups;   // searchable records, by number of quads
+  std::vector<Group> shadows;  // shadow records (parents only), by number of quads
   ~Data() {
     if (map) munmap(const_cast<std::uint8_t*>(map), bytes);
   }
   table::Record record(std::uint32_t ref) const {
     const int q = table::ref_quads(ref);
-    return {groups[q].base + table::ref_index(ref) * table::record_bytes(q), q};
+    const Group& g = (table::ref_is_shadow(ref) ? shadows : groups)[q];
+    return {g.base + table::ref_index(ref) * table::record_bytes(q), q};
+  }
+  /// Whether ref names a record of this table.
+  bool has(std::uint32_t ref) const {
+    const int q = table::ref_quads(ref);
+    const auto& family = table::ref_is_shadow(ref) ? shadows : groups;
+    return q >= 6 && q < static_cast<int>(family.size()) && table::ref_index(ref) < family[q].count;
   }
   [[noreturn]] void fail(const std::string& why) const {
     throw InputError(path + ": " + why);

@@ -64,16 +64,20 @@ void ShellTable::Data::read_directory() {
     p += 8;
     return v;
   };
-  std::uint64_t by_level = 0, by_size = 0;
+  std::uint64_t by_level = 0, by_size = 0, shadow_count = 0;
   for (std::uint32_t k = 0; k < header.levels; ++k) by_level += level_counts.emplace_back(u64());
   groups.resize(header.max_quads + 1);
+  shadows.resize(header.max_quads + 1);
   for (std::uint32_t q = 6; q <= header.max_quads; ++q) by_size += groups[q].count = u64();
+  for (std::uint32_t q = 6; q <= header.max_quads; ++q) shadow_count += shadows[q].count = u64();
   std::uint64_t need = static_cast<std::uint64_t>(p - map);
-  for (std::uint32_t q = 6; q <= header.max_quads; ++q) {
-    groups[q].base = map + need;
-    need += groups[q].count * record_bytes(static_cast<int>(q));
-  }
-  if (by_level != header.entries || by_size != header.entries || need != bytes)
+  for (auto* family : {&groups, &shadows})
+    for (std::uint32_t q = 6; q <= header.max_quads; ++q) {
+      (*family)[q].base = map + need;
+      need += (*family)[q].count * record_bytes(static_cast<int>(q));
+    }
+  if (by_level != header.entries || by_size != header.entries || shadow_count != header.shadows ||
+      need != bytes)
     fail("damaged: its directory does not add up");
 }
 
@@ -94,6 +98,7 @@ ShellTable ShellTable::open(const std::string& path) {
 
 int ShellTable::levels() const { return static_cast<int>(d_->header.levels); }
 std::uint64_t ShellTable::size() const { return d_->header.entries; }
+std::uint64_t ShellTable::shadows() const { return d_->header.shadows; }
 std::uint64_t ShellTable::file_bytes() const { return d_->bytes; }
 int ShellTable::max_quads() const { return static_cast<int>(d_->header.max_quads); }
 const std::string& ShellTable::path() const { return d_->path; }
@@ -150,9 +155,7 @@ std::vector<Hex> ShellTable::mesh(std::int64_t entry, int* num_vertices) const {
   Replayed r;
   const Data& d = *d_;
   auto record_of = [&d](std::uint32_t ref) {
-    const int q = ref_quads(ref);
-    if (q < 6 || q >= static_cast<int>(d.groups.size()) || ref_index(ref) >= d.groups[q].count)
-      d.fail("inconsistent: a parent reference out of range");
+    if (!d.has(ref)) d.fail("inconsistent: a parent reference out of range");
     return d.record(ref);
   };
   if (!replay(static_cast<std::uint32_t>(entry), record_of, &r))

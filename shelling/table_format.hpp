@@ -15,7 +15,10 @@ namespace hexcp::shell::table {
 inline constexpr char magic[8] = {'H', 'E', 'X', 'C', 'P', 'T', 'B', '1'};
 inline constexpr std::uint32_t version = 1;
 inline constexpr std::uint32_t no_parent = 0xffffffffu;
-inline constexpr int index_bits = 26;
+/// A reference: bit 31 set for a shadow record, bits 25..30 the number of
+/// quads, bits 0..24 the index in its group.
+inline constexpr int index_bits = 25;
+inline constexpr std::uint32_t shadow_bit = 1u << 31;
 
 inline int code_bytes(int nq) { return 2 * (nq - 1); }
 inline int record_bytes(int nq) { return code_bytes(nq) + 7; }
@@ -25,10 +28,12 @@ inline int quads_for(int levels) { return 6 + 4 * (levels - 1); }
 /// A 64-bit hash of the code of a surface of nq quads.
 std::uint64_t code_hash(const std::uint8_t* code, int nq);
 
-inline std::uint32_t make_ref(int nq, std::uint64_t index) {
-  return static_cast<std::uint32_t>(nq) << index_bits | static_cast<std::uint32_t>(index);
+inline std::uint32_t make_ref(int nq, std::uint64_t index, bool shadow = false) {
+  return (shadow ? shadow_bit : 0u) | static_cast<std::uint32_t>(nq) << index_bits |
+         static_cast<std::uint32_t>(index);
 }
-inline int ref_quads(std::uint32_t ref) { return static_cast<int>(ref >> index_bits); }
+inline bool ref_is_shadow(std::uint32_t ref) { return ref & shadow_bit; }
+inline int ref_quads(std::uint32_t ref) { return static_cast<int>((ref & ~shadow_bit) >> index_bits); }
 inline std::uint64_t ref_index(std::uint32_t ref) { return ref & ((1u << index_bits) - 1); }
 
 /// A record: code, then parent (u32), flip (u16), level (u8).
@@ -65,10 +70,11 @@ struct Header {
   std::uint32_t levels;
   std::uint32_t min_quads;
   std::uint32_t max_quads;
-  std::uint64_t entries;
+  std::uint64_t entries;     ///< boundaries (searchable records)
+  std::uint64_t shadows;     ///< shadow records (parents only, after the searchable ones)
   std::uint64_t body_bytes;  ///< everything after the header
   std::uint32_t body_crc;
-  std::uint32_t reserved[4];
+  std::uint32_t reserved[2];
   std::uint32_t header_crc;  ///< of the 60 bytes before
 };
 static_assert(sizeof(Header) == 64);

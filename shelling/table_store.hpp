@@ -1,7 +1,10 @@
 // hexcp — shelling: the table's records while it is built: one group of
 // fixed-size records per number of quads, in insertion order (chunks of
 // 2^16 records, so growing never copies), and an open-addressing hash
-// index over the codes. A reference is q << 26 | index in group q.
+// index over the codes; and, apart, the shadow records: other states of a
+// boundary already recorded (another mesh of it, with other relations
+// between its vertices) that are the parents of boundaries found from
+// them. Shadows are not looked up; they only carry shellings.
 #pragma once
 
 #include <cstdint>
@@ -22,11 +25,16 @@ class Store {
   /// (then recorded with parent, flip and level).
   std::pair<std::uint32_t, bool> insert(int nq, const std::uint8_t* code, std::uint32_t parent,
                                         int flip, int level);
+  /// Records a shadow (never looked up); returns its reference.
+  std::uint32_t insert_shadow(int nq, const std::uint8_t* code, std::uint32_t parent, int flip,
+                              int level);
   Record record(std::uint32_t ref) const;
-  std::uint64_t size() const { return order_.size(); }
-  /// References in insertion order.
+  /// Boundaries (searchable records).
+  std::uint64_t size() const { return order_.size() - shadows_; }
+  std::uint64_t shadows() const { return shadows_; }
+  /// References of all records, shadows included, in insertion order.
   const std::vector<std::uint32_t>& order() const { return order_; }
-  /// Keeps the first n boundaries inserted.
+  /// Keeps the first n records inserted (shadows included).
   void truncate(std::uint64_t n);
   /// Writes the table file (groups sorted by code, parents renumbered).
   void write(const std::string& path, const std::vector<TableLevelStats>& levels) const;
@@ -37,15 +45,19 @@ class Store {
     std::vector<std::unique_ptr<std::uint8_t[]>> chunks;  // not zeroed: pages on first touch
     std::uint64_t count = 0;
   };
-  std::vector<Group> groups_;            // by number of quads
+  std::vector<Group> groups_[2];         // searchable and shadow records, by number of quads
   std::vector<std::uint64_t> slots_;     // (tag << 32) | (ref + 1), 0: empty
   std::vector<std::uint32_t> order_;
-  std::uint8_t* slot_record(int nq, std::uint64_t index);
-  const std::uint8_t* record_bytes_at(int nq, std::uint64_t index) const;
+  std::uint64_t shadows_ = 0;
+  std::uint8_t* slot_record(bool shadow, int nq, std::uint64_t index);
+  const std::uint8_t* record_bytes_at(bool shadow, int nq, std::uint64_t index) const;
+  std::uint32_t append(bool shadow, int nq, const std::uint8_t* code, std::uint32_t parent, int flip,
+                       int level);
   void grow();
   void sort_groups(int max_q, std::vector<std::vector<std::uint32_t>>& perm,
                    std::vector<std::vector<std::uint32_t>>& rank) const;
-  void write_group(std::ostream& out, Crc32& crc, int q, const std::vector<std::uint32_t>& perm,
+  void write_group(std::ostream& out, Crc32& crc, bool shadow, int q,
+                   const std::vector<std::uint32_t>& perm,
                    const std::vector<std::vector<std::uint32_t>>& rank) const;
   void index(std::uint32_t ref, std::uint64_t hash);
   static std::uint64_t hash(const std::uint8_t* code, int nq);

@@ -14,6 +14,7 @@
 #include "search_util.hpp"
 #include "shelling/mesh_search.hpp"
 #include "shelling/table.hpp"
+#include "shelling/table_format.hpp"
 #include "symmetry/automorphisms.hpp"
 
 using namespace hexcp;
@@ -111,7 +112,7 @@ TEST_CASE("table: every stored shelling replays to a valid ball mesh of its boun
   std::uint64_t checked = 0;
   for (int q = t.min_quads(); q <= t.max_quads(); ++q)
     for (std::uint64_t i = 0; i < t.with_quads(q); ++i) {
-      const std::int64_t e = static_cast<std::int64_t>(q) << 26 | static_cast<std::int64_t>(i);
+      const std::int64_t e = shell::table::make_ref(q, i);
       int nv = 0;
       const std::vector<Hex> hexes = t.mesh(e, &nv);
       CHECK(static_cast<int>(hexes.size()) == t.level(e));
