@@ -120,7 +120,7 @@ class BestFirst {
       const std::int64_t e = opt_.table->find_code(g.num_quads(), code_.data());
       if (e >= 0) {
         ++stats_.hits;
-        Completion c = complete_from_table(state, *opt_.table, e, canon_, best_);
+        Completion c = complete_from_table(state, *opt_.table, e, canon_, best_, opt_.completion);
         if (!c.hexes.empty()) {
           ++(c.buffer_hexes ? stats_.buffered : stats_.direct);
           found(std::move(c.hexes), c.num_vertices, c.buffer_hexes, c.table_hexes);

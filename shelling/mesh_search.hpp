@@ -29,6 +29,7 @@
 
 #include "mesh/quad_mesh.hpp"
 #include "shelling/table.hpp"
+#include "shelling/table_completion.hpp"
 
 namespace hexcp::shell {
 
@@ -40,6 +41,7 @@ struct MeshSearchOptions {
   /// The score of a region: these weights times its self-crossing quads,
   /// its quads and its flips.
   int weight_self_crossings = 100, weight_quads = 1, weight_flips = 0;
+  CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
   double progress_every_s = 0;

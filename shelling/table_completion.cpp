@@ -70,11 +70,12 @@ bool descend(ShellState& state, const ShellTable& table, int left, int& budget) 
 
 /// The stored shelling straight in, or a descent; false if neither.
 bool without_buffer(ShellState& state, const ShellTable& table, std::int64_t entry,
-                    const std::vector<Hex>& placed, int left, int budget) {
+                    const std::vector<Hex>& placed, int left, const CompletionOptions& how) {
   const int depth = state.depth();
   if (static_cast<int>(placed.size()) <= left && insert_directly(state, placed)) return true;
   state.pop_to(depth);
-  if (descend(state, table, std::min(left, table.level(entry) + 2), budget)) return true;
+  int budget = how.descent_budget;
+  if (descend(state, table, std::min(left, table.level(entry) + how.descent_slack), budget)) return true;
   state.pop_to(depth);
   return false;
 }
@@ -106,7 +107,8 @@ Completion with_buffer(ShellState& state, const std::vector<Hex>& stored, int ta
 }  // namespace
 
 Completion complete_from_table(ShellState& state, const ShellTable& table, std::int64_t entry,
-                               const std::vector<int>& canon, int bound, int descent_budget) {
+                               const std::vector<int>& canon, int bound,
+                               const CompletionOptions& how) {
   const int have = static_cast<int>(state.hexes().size());
   const int left = bound > 0 ? bound - 1 - have : 1 << 20;  // hexahedra a completion may add
   if (left < 1) return {};
@@ -120,7 +122,7 @@ Completion complete_from_table(ShellState& state, const ShellTable& table, std::
   std::vector<Hex> placed;
   if (state.next_label() + (table_vertices - nv) <= state.capacity())
     placed = stored_onto(stored, nv, onto, state.next_label(), state.surface());
-  if (without_buffer(state, table, entry, placed, left, descent_budget)) {
+  if (without_buffer(state, table, entry, placed, left, how)) {
     Completion c;
     c.hexes = state.hexes();
     c.table_hexes = static_cast<int>(c.hexes.size()) - have;

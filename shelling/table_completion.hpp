@@ -9,8 +9,8 @@
 // compatibility rules as the search. If one is refused, other shellings
 // that the table knows are tried (a descent: flips from the state, each
 // compatible with the partial mesh and leaving a region the table can
-// finish within the hexahedra left, down to a cube; up to 2 more than the
-// stored shelling, `descent_budget` regions at most). Failing both, a
+// finish within the hexahedra left, down to a cube; a few more than the
+// stored shelling, a bounded number of regions: CompletionOptions). Failing both, a
 // buffer layer is used: a copy of the surface with new vertices, one
 // hexahedron between each quad and its copy, and the stored shelling
 // inside the copy.
@@ -34,12 +34,18 @@ struct Completion {
   int buffer_hexes = 0;    ///< of the buffer layer (0: direct)
 };
 
+/// How a table hit is finished when the stored shelling is refused.
+struct CompletionOptions {
+  int descent_budget = 200;  ///< regions a descent may visit
+  int descent_slack = 2;     ///< hexahedra a descent may use beyond the stored shelling's
+};
+
 /// Completes the region of `state` (whose surface is table entry `entry`,
 /// canon = the canonical label of each local vertex of state.graph())
 /// with fewer than `bound` hexahedra in all (0: any); no hexahedra if it
 /// cannot. The state is left as it was.
 Completion complete_from_table(ShellState& state, const ShellTable& table, std::int64_t entry,
                                const std::vector<int>& canon, int bound = 0,
-                               int descent_budget = 200);
+                               const CompletionOptions& how = {});
 
 }  // namespace hexcp::shell

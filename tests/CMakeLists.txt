@@ -34,3 +34,8 @@ add_test(NAME bench.suite_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/suit
 set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all strategies that finished agree")
 add_test(NAME bench.parallel_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/parallel.py $<TARGET_FILE:hexcp> --smoke)
 set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "parallel benchmark: all runs agree")
+
+# The shelling benchmark harness, in a smoke mode (the table up to 5 hexahedra).
+add_test(NAME bench.shelling_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/shelling.py $<TARGET_FILE:hexcp>
+         table --to 5 --dir ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "5,74,74,True")
