@@ -28,16 +28,17 @@ std::string job_file(const std::string& dir) { return (fs::path(dir) / "job").st
 }  // namespace
 
 bool is_run_option(const std::string& name) {
-  static const std::set<std::string> run = {"threads",  "parallel",      "time-limit",
-                                            "progress", "copy-distance", "adaptive-distance",
-                                            "json",     "quiet",         "mpi",
-                                            "work-dir", "resume",        "help"};
+  static const std::set<std::string> run = {
+      "threads", "parallel", "time-limit", "progress", "copy-distance", "adaptive-distance",
+      "json",    "quiet",    "mpi",        "work-dir", "resume",        "overwrite",
+      "help"};
   return run.count(name) > 0;
 }
 
 bool has_job(const std::string& dir) { return fs::exists(job_file(dir)); }
 
-Job create_job(const std::string& dir, const po::parsed_options& parsed, const std::string& boundary) {
+Job create_job(const std::string& dir, const po::parsed_options& parsed, const std::string& boundary,
+               const std::vector<std::string>& extra) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
@@ -57,6 +58,7 @@ Job create_job(const std::string& dir, const po::parsed_options& parsed, const s
     for (const std::string& v : o.value)
       args.push_back(o.string_key == "output" ? fs::absolute(v).string() : v);
   }
+  args.insert(args.end(), extra.begin(), extra.end());
   std::ostringstream body;
   body << "hexcp-job 1 " << HEXCP_VERSION << "\n";
   for (const std::string& a : args) {
@@ -98,8 +100,18 @@ Job read_job(const std::string& dir) {
     job.args.push_back(line.substr(4));
   }
   if (job.args.empty()) throw std::runtime_error(file + ": the job has no boundary");
+  // The first argument names the boundary's copy beside the job.
+  if (job.args[0].rfind("boundary.", 0) != 0 || job.args[0].find('/') != std::string::npos)
+    throw std::runtime_error(file + ":2: expected the boundary's copy (boundary.EXT), found '" +
+                             job.args[0].substr(0, 40) + "'");
   const std::string boundary = (fs::path(dir) / job.args[0]).string();
-  job.fingerprint = crc32_hex(all) + crc32_hex(slurp(boundary));
+  std::string copy;
+  try {
+    copy = slurp(boundary);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file + ": the job's copy of the boundary: " + e.what());
+  }
+  job.fingerprint = crc32_hex(all) + crc32_hex(copy);
   job.args[0] = boundary;
   return job;
 }

@@ -1,4 +1,5 @@
 // hexcp — the command: `hexcp CMD ...`.
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -20,11 +21,40 @@ const char* usage =
     "  search BOUNDARY -H H -V V   list every mesh with at most H hexahedra and V interior vertices\n"
     "  bound BOUNDARY --by interior-vertices|hexes --to B\n"
     "                              exhaust levels A..B: \"no mesh with at most k ...\" (thesis 4.1.4)\n"
+    "  quality MESH...             scaled Jacobian of the hexahedra (as VTK's vtkMeshQuality)\n"
+    "  untangle BOUNDARY MESH -o OUT\n"
+    "                              move the interior vertices until every hexahedron is valid\n"
     "  shell BOUNDARY -H H [-V V]  every shellable mesh (by quad flips), each class up to symmetry once\n"
     "  table build|info            the table of boundaries shellable with at most n hexahedra\n"
     "  mesh BOUNDARY [--table T]   find one mesh by quad flips and the table (thesis 5.2)\n"
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
+
+/// The command `cmd` with `args`; every error it lets through (an exception
+/// of the standard library, the system refusing a thread) ends it with a
+/// message and status 2, never with an abort.
+int run_command(const std::string& cmd, const std::vector<std::string>& args) {
+  try {
+    if (cmd == "info") return hexcp::app::cmd_info(args);
+    if (cmd == "check") return hexcp::app::cmd_check(args);
+    if (cmd == "convert") return hexcp::app::cmd_convert(args);
+    if (cmd == "search") return hexcp::app::cmd_search(args);
+    if (cmd == "bound") return hexcp::app::cmd_bound(args);
+    if (cmd == "quality") return hexcp::app::cmd_quality(args);
+    if (cmd == "untangle") return hexcp::app::cmd_untangle(args);
+    if (cmd == "shell") return hexcp::app::cmd_shell(args);
+    if (cmd == "table") return hexcp::app::cmd_table(args);
+    if (cmd == "mesh") return hexcp::app::cmd_mesh(args);
+  } catch (const std::exception& e) {
+    std::cerr << "hexcp " << cmd << ": " << e.what() << "\n";
+    return hexcp::app::exit_usage;
+  } catch (...) {
+    std::cerr << "hexcp " << cmd << ": an unexpected error\n";
+    return hexcp::app::exit_usage;
+  }
+  std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
+  return hexcp::app::exit_usage;
+}
 
 }  // namespace
 
@@ -41,14 +71,5 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = args[0];
   args.erase(args.begin());
-  if (cmd == "info") return hexcp::app::cmd_info(args);
-  if (cmd == "check") return hexcp::app::cmd_check(args);
-  if (cmd == "convert") return hexcp::app::cmd_convert(args);
-  if (cmd == "search") return hexcp::app::cmd_search(args);
-  if (cmd == "bound") return hexcp::app::cmd_bound(args);
-  if (cmd == "shell") return hexcp::app::cmd_shell(args);
-  if (cmd == "table") return hexcp::app::cmd_table(args);
-  if (cmd == "mesh") return hexcp::app::cmd_mesh(args);
-  std::cerr << "hexcp: unknown command '" << cmd << "'\n\n" << usage;
-  return hexcp::app::exit_usage;
+  return run_command(cmd, args);
 }

@@ -21,7 +21,7 @@ namespace {
 
 struct MeshRun {
   std::string file, table_file, out_dir;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, overwrite = false;
   shell::MeshSearchOptions opt;
 };
 
@@ -35,6 +35,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "only meshes with fewer hexahedra (0: any)")(
       "max-flips", po::value(&r->opt.max_flips)->default_value(80), "flips of the search at most")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
+      "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
       "quiet,q", "no progress and no per-mesh lines");
   po::positional_options_description pos;
@@ -51,6 +52,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   }
   r->json = vm.count("json") > 0;
   r->quiet = vm.count("quiet") > 0;
+  r->overwrite = vm.count("overwrite") > 0;
   return true;
 }
 
@@ -112,7 +114,7 @@ int cmd_mesh(const std::vector<std::string>& args) {
     std::cerr << "hexcp mesh: " << e.what() << "\n";
     return exit_usage;
   }
-  if (!make_output_dir(r.out_dir, "mesh")) return 1;
+  if (int s = prepare_output_dir(r.out_dir, "mesh.mesh", r.overwrite, false, "mesh"); s >= 0) return s;
   r.opt.table = table.get();
   std::string error;
   auto on_found = [&](const shell::MeshFound& m) {

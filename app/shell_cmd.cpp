@@ -26,7 +26,7 @@ std::string mesh_name(std::uint64_t i) {
 
 struct ShellRun {
   std::string file, out_dir;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, overwrite = false;
   shell::ShellOptions opt;
 };
 
@@ -39,6 +39,7 @@ bool parse_shell(const std::vector<std::string>& args, ShellRun* run, int* statu
       "max-interior-vertices,V", po::value(&run->opt.max_interior)->default_value(-1),
       "at most this many interior vertices (-1: no limit)")(
       "output,o", po::value(&run->out_dir), "write DIR/mesh-000001.mesh, ... (one per class)")(
+      "overwrite", "with -o: remove the mesh-* files already in DIR first")(
       "limit,n", po::value(&limit)->default_value(0), "stop after N classes (0 = all)")(
       "time-limit", po::value(&run->opt.time_limit_s)->default_value(0), "stop after S seconds")(
       "no-symmetry", "no dominance detection (every image and order is explored)")(
@@ -61,6 +62,7 @@ bool parse_shell(const std::vector<std::string>& args, ShellRun* run, int* statu
   run->opt.symmetry = vm.count("no-symmetry") == 0;
   run->json = vm.count("json") > 0;
   run->quiet = vm.count("quiet") > 0;
+  run->overwrite = vm.count("overwrite") > 0;
   return true;
 }
 
@@ -114,7 +116,7 @@ int cmd_shell(const std::vector<std::string>& args) {
     std::cerr << "hexcp shell: " << e.what() << "\n";
     return exit_usage;
   }
-  if (!make_output_dir(run.out_dir, "shell")) return 1;
+  if (int s = prepare_output_dir(run.out_dir, "mesh-", run.overwrite, false, "shell"); s >= 0) return s;
   std::string write_error;
   std::uint64_t count = 0;
   auto on_mesh = [&](const std::vector<Hex>& hexes, int interior) {

@@ -6,9 +6,11 @@
 // hexahedra). Used by pyramid_lower_bound.cpp and spindle_lower_bound.cpp.
 #pragma once
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "mesh/io.hpp"
@@ -54,11 +56,71 @@ inline QuadMesh bundled(const char* name, int argc, char** argv) {
   return QuadMesh::from_data(read_mesh(dir + "/" + name));
 }
 
-/// The value of option `flag` (an integer), or `fallback`.
-inline int int_option(int argc, char** argv, const char* flag, int fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (!std::strcmp(argv[i], flag)) return std::atoi(argv[i + 1]);
+/// The value of option `flag`, an integer from lo to hi, or `fallback`.
+/// Throws std::invalid_argument for anything else.
+inline int int_option(int argc, char** argv, const char* flag, int fallback, int lo, int hi) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], flag)) continue;
+    char* end = nullptr;
+    errno = 0;
+    const long v = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : 0;
+    if (i + 1 == argc || end == argv[i + 1] || *end || errno || v < lo || v > hi)
+      throw std::invalid_argument(std::string(flag) + " wants an integer from " +
+                                  std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(v);
+  }
   return fallback;
+}
+
+/// --threads T: 0 (all cores) up to max_threads().
+inline unsigned threads_option(int argc, char** argv) {
+  return static_cast<unsigned>(
+      int_option(argc, argv, "--threads", 0, 0, static_cast<int>(max_threads())));
+}
+
+/// Runs an example's body; an error (a missing data file, a bad option)
+/// ends it with a message and status 2.
+template <class Body>
+int guarded(const char* program, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  }
+}
+
+/// An example program: a bundled boundary proved level by level, by
+/// interior vertices then by hexahedra, against what the thesis proved.
+struct LowerBoundExample {
+  const char* program;  ///< for messages
+  const char* file;     ///< in examples/data/
+  const char* title;
+  int interior, hexes;                ///< the levels proved by default
+  int thesis_interior, thesis_hexes;  ///< the thesis: none with fewer
+};
+
+/// The whole program: `--interior K`, `--hexes K`, `--threads T`, `--data DIR`.
+/// Exit status 0, 1 if a mesh is found below the thesis's bounds (which
+/// would contradict it), 2 on an error.
+inline int lower_bound_main(int argc, char** argv, const LowerBoundExample& e) {
+  return guarded(e.program, [&] {
+    const QuadMesh boundary = bundled(e.file, argc, argv);
+    const int interior = int_option(argc, argv, "--interior", e.interior, 0, 1000);
+    const int hexes = int_option(argc, argv, "--hexes", e.hexes, 1, 1000);
+    const unsigned threads = threads_option(argc, argv);
+    std::printf("%s: %d vertices, %d quads\n", e.title, boundary.num_vertices(),
+                boundary.num_quads());
+    std::printf("by interior vertices (at most 200 hexahedra):\n");
+    const int v = prove_levels(boundary, By::InteriorVertices, 0, interior, threads);
+    std::printf("by hexahedra (interior vertices not bounded):\n");
+    const int h = prove_levels(boundary, By::Hexahedra, 1, hexes, threads);
+    std::printf("proven here: no mesh with at most %d interior vertices, none with at most %d "
+                "hexahedra\n", v, h);
+    std::printf("the thesis proved: none with fewer than %d interior vertices or %d hexahedra\n",
+                e.thesis_interior, e.thesis_hexes);
+    return v < -1 || h < -1 ? 1 : 0;  // a mesh found here would contradict the thesis
+  });
 }
 
 }  // namespace hexcp::example

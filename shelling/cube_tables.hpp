@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "mesh/hex_pattern.hpp"
+#include "mesh/pair_relations.hpp"
 
 namespace hexcp::shell {
 
@@ -45,5 +46,13 @@ constexpr CubeTables make_cube_tables() {
 }
 
 inline constexpr CubeTables tables = make_cube_tables();
+
+/// The relation (mesh/pair_relations.hpp) a pair of kind k of a hexahedron
+/// is in: an edge in E, a face diagonal in D_Q, an interior diagonal in D_H.
+constexpr PairRelations::Rel relation_of(cube::PairKind k) {
+  return k == cube::PairKind::Edge           ? PairRelations::E
+         : k == cube::PairKind::FaceDiagonal ? PairRelations::DQ
+                                             : PairRelations::DH;
+}
 
 }  // namespace hexcp::shell

@@ -173,11 +173,19 @@ bool flip_for_hex(const QuadGraph& g, const Hex& h, const std::function<bool(int
 
 namespace {
 
+/// Whether (a, b) may be a pair of kind k in a new hexahedron: the rule of
+/// PairRelations::forbidden_into for one pair (an edge not in D_Q or D_H, a
+/// face diagonal not in E or D_H, an interior diagonal in none).
+bool pair_allowed(const PairRelations& rel, cube::PairKind k, int a, int b) {
+  if (k != cube::PairKind::FaceDiagonal && bits::test(rel.not_edge(a), b)) return false;
+  return k == cube::PairKind::Edge || !bits::test(rel.not_face_diagonal(a), b);
+}
+
 /// Rules 1 and 2.
 bool pairs_and_new_faces_fit(const Flip& f, const PairRelations& rel) {
   for (int i = 0; i < 8; ++i)
     for (int j = i + 1; j < 8; ++j)
-      if (f.old_vertex(i) && f.old_vertex(j) && !rel.allows(cube::kind[i][j], f.hex[i], f.hex[j]))
+      if (f.old_vertex(i) && f.old_vertex(j) && !pair_allowed(rel, cube::kind[i][j], f.hex[i], f.hex[j]))
         return false;
   for (int face = 0; face < 6; ++face) {
     if (f.is_glued(face)) continue;

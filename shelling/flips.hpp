@@ -25,7 +25,7 @@
 // disk). Each occurrence is listed once, in a fixed order.
 //
 // Compatibility (compatible): the hexahedron may join the partial mesh if
-//  1. every pair of its vertices passes PairRelations::allows (E, D_Q and
+//  1. every pair of its vertices passes PairRelations::forbidden_into (E, D_Q and
 //     D_H stay disjoint, no interior diagonal twice): the rule and the
 //     relations of the exhaustive model (mesh/pair_relations.hpp);
 //  2. no new face has a diagonal that is already a quad's diagonal;

@@ -21,8 +21,9 @@ ShellState::ShellState(const std::vector<Quad>& boundary, int nb, int capacity, 
       capacity_(std::max(capacity, nb)),
       next_label_(nb),
       index_quads_(index_quads),
-      rel_mem_(PairRelations::size_words(std::max(capacity, nb))),
-      rel_(rel_mem_.data(), std::max(capacity, nb), bits::words_for(std::max(capacity, nb))) {
+      w_(bits::words_for(capacity_)),
+      rel_mem_(PairRelations::size_words(capacity_, w_)),
+      rel_(rel_mem_.data(), capacity_, w_) {
   if (capacity_ > 65535) throw std::length_error("shelling: more than 65535 vertex labels");
   rel_.init(boundary);
   used_.assign(capacity_, 0);
@@ -76,12 +77,15 @@ void ShellState::mark_used(int v) {
   }
 }
 
+bits::Word* ShellState::rows_of(int v) {
+  return rel_mem_.data() + PairRelations::size_words(v, w_);
+}
+
 void ShellState::add_hex(const Hex& h) {
-  for (int i = 0; i < 8; ++i)
-    for (int j = i + 1; j < 8; ++j) {
-      const auto r = PairRelations::rel_of(cube::kind[i][j]);
-      if (rel_.add_pair(r, h[i], h[j])) pair_log_.push_back({r, h[i], h[j]});
-    }
+  // Adding h changes the rows of its 8 labels only: they are saved first.
+  const std::size_t per_label = PairRelations::size_words(1, w_);
+  for (int v : h) row_log_.insert(row_log_.end(), rows_of(v), rows_of(v) + per_label);
+  rel_.add_hex(h);
   hexes_.push_back(h);
   index_hex(static_cast<int>(hexes_.size()) - 1, true);
 }
@@ -106,7 +110,7 @@ void ShellState::index_hex(int index, bool add) {
 
 void ShellState::push(const Flip& f) {
   const int d = depth();
-  undo_.push_back({pair_log_.size(), next_label_, interior_, static_cast<int>(fresh_log_.size())});
+  undo_.push_back({row_log_.size(), next_label_, interior_, static_cast<int>(fresh_log_.size())});
   if (static_cast<int>(surfaces_.size()) <= d + 1) {
     surfaces_.emplace_back();
     graphs_.emplace_back();
@@ -122,11 +126,14 @@ void ShellState::pop() {
   const Undo u = undo_.back();
   undo_.pop_back();
   index_hex(static_cast<int>(hexes_.size()) - 1, false);
+  const std::size_t per_label = PairRelations::size_words(1, w_);
+  const bits::Word* saved = row_log_.data() + u.rows;
+  for (int v : hexes_.back()) {
+    bits::copy(rows_of(v), saved, static_cast<int>(per_label));
+    saved += per_label;
+  }
+  row_log_.resize(u.rows);
   hexes_.pop_back();
-  for (std::size_t i = u.pairs; i < pair_log_.size(); ++i)
-    rel_.remove_pair(static_cast<PairRelations::Rel>(pair_log_[i][0]), pair_log_[i][1],
-                     pair_log_[i][2]);
-  pair_log_.resize(u.pairs);
   for (std::size_t i = u.fresh_from; i < fresh_log_.size(); ++i) used_[fresh_log_[i]] = 0;
   fresh_log_.resize(u.fresh_from);
   next_label_ = u.next_label;

@@ -8,9 +8,10 @@
 // relations of the exhaustive model (E, D_Q, D_H of the boundary and the
 // hexahedra; mesh/pair_relations.hpp) and, for dominance detection, the
 // hexahedra around each quad. push/pop make and undo one flip: the
-// relations through an undo log of the pairs that were new, the surface and
-// its half-edge graph per depth. New vertices take labels above every label
-// used (capacity bounds them: 3 * n * ceil(n/64) words of relations).
+// relations through an undo log of the rows of the hexahedron's 8 labels
+// (the only rows adding it changes), the surface and its half-edge graph
+// per depth. New vertices take labels above every label used (capacity
+// bounds them: 2 * n * ceil(n/64) words of relations).
 #pragma once
 
 #include <cstdint>
@@ -79,6 +80,7 @@ class ShellState {
  private:
   int nb_, capacity_, next_label_, interior_ = 0, base_hexes_ = 0;
   bool index_quads_ = true;
+  int w_;  // words per row of relations
   std::vector<bits::Word> rel_mem_;
   PairRelations rel_;
   std::vector<Hex> hexes_;
@@ -88,14 +90,15 @@ class ShellState {
   std::deque<sym::QuadGraph> graphs_;
   std::vector<char> graph_built_, used_;
   struct Undo {
-    std::size_t pairs;   // size of the pair log before the flip
+    std::size_t rows;    // size of the row log before the flip
     int next_label, interior, fresh_from;
   };
   std::vector<Undo> undo_;
-  std::vector<std::array<int, 3>> pair_log_;  // (relation, a, b) added
+  std::vector<bits::Word> row_log_;           // rows of each hexahedron's labels before it
   std::vector<int> fresh_log_;                // labels marked used
   std::unordered_map<std::uint64_t, std::array<int, 2>> hexes_of_quad_;
   void add_hex(const Hex& h);
+  bits::Word* rows_of(int v);  // the relation rows of label v
   void index_hex(int index, bool add);
   void mark_used(int v);
 };

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "mesh/hex_pattern.hpp"
+#include "shelling/cube_tables.hpp"
 #include "shelling/flips.hpp"
 #include "shelling/table_data.hpp"
 #include "shelling/table_format.hpp"
@@ -33,7 +34,7 @@ struct FrontierEntry {
 /// The relations of a boundary of nv vertices (canonical labels) with room
 /// for the 4 new vertices of a flip: one word per row.
 struct SmallRelations {
-  Word mem[3 * 64];
+  Word mem[2 * 64];
   PairRelations rel{mem, 64, 1};
   void set(const std::vector<Quad>& surface, const std::uint16_t* x, const std::uint16_t* end) {
     rel.init(surface);
@@ -41,6 +42,13 @@ struct SmallRelations {
       rel.add_pair(static_cast<PairRelations::Rel>(*x & 3), *x >> 8, (*x >> 2) & 63);
   }
 };
+
+/// Relation r's row of label a, in relations of one word a row: E = B - A,
+/// D_Q = A - B, D_H = A & B (mesh/pair_relations.hpp).
+Word relation_row(const PairRelations& rel, int r, int a) {
+  const Word x = *rel.not_edge(a), y = *rel.not_face_diagonal(a);
+  return r == PairRelations::E ? y & ~x : r == PairRelations::DQ ? x & ~y : x & y;
+}
 
 /// Bit rows over labels < 64 of the edges and diagonals of some quads.
 void surface_rows(const std::vector<Quad>& quads, Word* edges, Word* diagonals) {
@@ -141,11 +149,11 @@ void replayed_extras(const Replayed& m, Extras& out) {
     for (int i = 0; i < 8; ++i)
       for (int j = i + 1; j < 8; ++j)
         if (h[i] < nv && h[j] < nv)
-          r.rel.add_pair(PairRelations::rel_of(cube::kind[i][j]), h[i], h[j]);
+          r.rel.add_pair(relation_of(cube::kind[i][j]), h[i], h[j]);
   for (int a = 0; a < nv; ++a) {
     const Word implied[3] = {edges[a], diagonals[a], 0};
     for (int rel = 0; rel < 3; ++rel)
-      for (Word row = *r.rel.row(static_cast<PairRelations::Rel>(rel), a) & ~implied[rel]; row;
+      for (Word row = relation_row(r.rel, rel, a) & ~implied[rel]; row;
            row &= row - 1) {
         const int b = std::countr_zero(row);
         if (a < b) out.push_back(static_cast<std::uint16_t>(a << 8 | b << 2 | rel));
@@ -220,7 +228,7 @@ void TableBuilder::Impl::child_extras(const SmallRelations& r, const Flip& f, Ex
     const int a = child_graph.label(v);
     const Word implied[3] = {edges[a], diagonals[a], 0};
     for (int rel = 0; rel < 3; ++rel) {
-      Word row = *after.rel.row(static_cast<PairRelations::Rel>(rel), a) & mask & ~implied[rel];
+      Word row = relation_row(after.rel, rel, a) & mask & ~implied[rel];
       for (; row; row &= row - 1) {
         const int b = std::countr_zero(row);
         const int ca = to[a], cb = to[b];

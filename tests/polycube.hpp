@@ -1,72 +1,95 @@
-// hexcp tests: boundaries of polycubes (unions of unit cells), with the
-// lattice points as vertex labels, for crafted surfaces.
+// hexcp tests — polycube surfaces: the boundary of a face-connected set of
+// unit cubes, written like the bundled examples/data blocks (vertices are
+// the grid points in (z, y, x) order, coordinates in units of a cube, each
+// cube's uncovered faces as quads in the order of the cube's faces), grown
+// by a deterministic pseudo-random walk.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <map>
+#include <random>
 #include <set>
+#include <string>
 #include <vector>
 
-#include "mesh/hex_pattern.hpp"
-#include "mesh/quad_mesh.hpp"
+#include "mesh/types.hpp"
+#include "oracle.hpp"
 
 namespace hexcp::test {
 
-using Cell = std::array<int, 3>;
+using Cell = std::array<int, 3>;  ///< a unit cube by its lowest corner
 
-struct Polycube {
-  MeshData data;                 ///< points and outward quads
-  std::map<Cell, int> point_id;  ///< lattice point -> vertex
-  /// The 8 vertices of a cell in VTK order (-1 where a point is not a vertex).
-  Hex cell_hex(const Cell& c) const {
-    Hex h;
-    for (int i = 0; i < 8; ++i) {
-      const Cell p{c[0] + corner[i][0], c[1] + corner[i][1], c[2] + corner[i][2]};
-      auto it = point_id.find(p);
-      h[i] = it == point_id.end() ? -1 : it->second;
-    }
-    return h;
-  }
-  static constexpr int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                       {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-};
-
-/// The boundary of a union of cells, with the given lattice points numbered
-/// first (in order) when `ids` already holds them.
-inline Polycube polycube(const std::set<Cell>& cells, std::map<Cell, int> ids = {}) {
-  // Outward neighbour of each cube face (cube::faces order).
-  static constexpr int dir[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-  Polycube p;
-  p.point_id = std::move(ids);
-  p.data.points.resize(p.point_id.size());
-  for (auto& [pt, id] : p.point_id) p.data.points[id] = {double(pt[0]), double(pt[1]), double(pt[2])};
-  auto id_of = [&](const Cell& pt) {
-    auto [it, fresh] = p.point_id.emplace(pt, static_cast<int>(p.data.points.size()));
-    if (fresh) p.data.points.push_back({double(pt[0]), double(pt[1]), double(pt[2])});
-    return it->second;
-  };
-  for (const Cell& c : cells)
-    for (int f = 0; f < 6; ++f) {
-      if (cells.count({c[0] + dir[f][0], c[1] + dir[f][1], c[2] + dir[f][2]})) continue;
-      Quad q;
-      for (int t = 0; t < 4; ++t) {
-        const int i = cube::faces[f][t];
-        q[t] = id_of({c[0] + Polycube::corner[i][0], c[1] + Polycube::corner[i][1],
-                      c[2] + Polycube::corner[i][2]});
-      }
-      p.data.quads.push_back(q);
-    }
-  // Drop points no quad uses (kept from `ids`) by requiring callers to pass
-  // only points of the surface.
-  return p;
+/// The (z, y, x) order of the bundled blocks.
+inline bool zyx_less(const Cell& a, const Cell& b) {
+  return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
 }
 
-/// An axis-aligned block of a x b x c cells.
-inline std::set<Cell> block(int a, int b, int c) {
-  std::set<Cell> s;
-  for (int x = 0; x < a; ++x)
-    for (int y = 0; y < b; ++y)
-      for (int z = 0; z < c; ++z) s.insert({x, y, z});
+/// `count` face-connected cubes grown from the origin: a cube picked at
+/// random gets a neighbour in a random direction, until there are `count`.
+/// std::mt19937's sequence is fixed by the standard, so a seed is the same
+/// polycube everywhere. Shifted so that the smallest coordinates are 0,
+/// sorted in (z, y, x) order.
+inline std::vector<Cell> random_polycube(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Cell> cells{{0, 0, 0}};
+  while (static_cast<int>(cells.size()) < count) {
+    Cell c = cells[rng() % cells.size()];
+    const unsigned dir = rng() % 6;
+    c[dir / 2] += dir % 2 ? 1 : -1;
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    int low = cells[0][axis];
+    for (const Cell& c : cells) low = std::min(low, c[axis]);
+    for (Cell& c : cells) c[axis] -= low;
+  }
+  std::sort(cells.begin(), cells.end(), zyx_less);
+  return cells;
+}
+
+/// The boundary of the cubes as raw mesh data (0-based).
+inline MeshData polycube_surface(const std::vector<Cell>& cells, const std::string& name) {
+  const auto& cube = oracle::cube();
+  const std::set<Cell> filled(cells.begin(), cells.end());
+  std::vector<std::array<Cell, 4>> quads;  // corners as grid points
+  for (const Cell& c : cells)
+    for (const auto& face : cube.faces) {
+      // The face's axis is the coordinate its corners share; its side, that value.
+      int axis = 0;
+      for (int a = 0; a < 3; ++a)
+        if (cube.corner[face[0]][a] == cube.corner[face[1]][a] &&
+            cube.corner[face[0]][a] == cube.corner[face[2]][a])
+          axis = a;
+      Cell across = c;
+      across[axis] += cube.corner[face[0]][axis] ? 1 : -1;
+      if (filled.count(across)) continue;
+      std::array<Cell, 4> q{};
+      for (int i = 0; i < 4; ++i)
+        for (int a = 0; a < 3; ++a) q[i][a] = c[a] + cube.corner[face[i]][a];
+      quads.push_back(q);
+    }
+  std::vector<Cell> points;
+  for (const auto& q : quads) points.insert(points.end(), q.begin(), q.end());
+  std::sort(points.begin(), points.end(), zyx_less);
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  MeshData d;
+  d.source = name;
+  std::map<Cell, int> index;
+  for (const Cell& p : points) {
+    index[p] = static_cast<int>(d.points.size());
+    d.points.push_back({1.0 * p[0], 1.0 * p[1], 1.0 * p[2]});
+  }
+  for (const auto& q : quads)
+    d.quads.push_back({index[q[0]], index[q[1]], index[q[2]], index[q[3]]});
+  return d;
+}
+
+inline std::string polycube_name(const std::vector<Cell>& cells) {
+  std::string s = "polycube";
+  for (const Cell& c : cells)
+    s +=
+        " (" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) + ")";
   return s;
 }
 

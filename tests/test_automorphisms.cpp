@@ -16,7 +16,7 @@ using namespace hexcp::test;
 
 namespace {
 
-QuadMesh surface_of(const std::set<Cell>& cells) { return QuadMesh::from_data(polycube(cells).data); }
+QuadMesh surface_of(const std::vector<Cell>& cells) { return QuadMesh::from_data(polycube_surface(cells, "polycube")); }
 
 /// Whether map m sends every quad of s to a quad of s (as vertex cycles,
 /// reversed when m reverses orientation) — checked independently.

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "mesh/hex_pattern.hpp"
-#include "polycube.hpp"
+#include "lattice_polycube.hpp"
 #include "search_util.hpp"
 #include "shelling/flips.hpp"
 #include "shelling/state.hpp"

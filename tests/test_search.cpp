@@ -114,12 +114,13 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
     mo = {};
     mo.value_order = "decreasing";
     CHECK(search(pb, mo, 2, false).stats.solutions == ref.stats.solutions);
-    mo = {};
-    mo.builtin_precedence = false;
-    mo.gecode_precede = true;
-    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
-    mo.vertex_order = "in-order";
-    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    for (Precedence p : {Precedence::Propagator, Precedence::Gecode}) {
+      mo = {};
+      mo.precedence = p;
+      CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+      mo.vertex_order = "in-order";
+      CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    }
     mo = {};
     mo.front_lookahead = false;
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
@@ -171,13 +172,14 @@ TEST_CASE("search: without symmetry breaking each mesh appears once per labellin
     Found ref = search(pb);
     REQUIRE(ref.stats.complete);
     std::uint64_t expected = 0;
+    REQUIRE(pb.interior_bound() == v);
     for (int k : ref.interior) {
       std::uint64_t l = 1;
       for (int i = 0; i < k; ++i) l *= static_cast<std::uint64_t>(v - i);
       expected += l;
     }
     ModelOptions mo;
-    mo.builtin_precedence = false;
+    mo.precedence = Precedence::None;
     Found all = search(pb, mo, 2);
     CHECK(all.stats.complete);
     CHECK(all.stats.solutions == expected);
@@ -249,5 +251,26 @@ TEST_CASE("search: a solution limit with several threads stops at the limit") {
     CHECK(f.meshes.size() == 7);
     CHECK_FALSE(f.stats.complete);
     CHECK(f.stats.engine == "threads");
+  }
+}
+
+TEST_CASE("search: the label universe nb + min(V, 4 (H - 1)) loses no mesh") {
+  // Problem::label_bound_proof: a mesh of h hexahedra has at most 4 (h - 1)
+  // interior vertices. The plain universe nb + V must find the same meshes.
+  for (auto [name, h, v] : {std::tuple{"cube.mesh", 3, 12}, std::tuple{"block_2x1x1.mesh", 4, 20},
+                            std::tuple{"block_3x1x1.mesh", 5, 30}, std::tuple{"block_2x2x1.mesh", 6, 25},
+                            std::tuple{"pyramid.mesh", 6, 40}}) {
+    const std::string instance = name;
+    INFO(instance);
+    const Problem tight(boundary(name), Limits{h, v});
+    const Problem plain(boundary(name), Limits{h, v}, false);
+    CHECK(tight.interior_bound() == std::min(v, 4 * (tight.slots() - 1)));
+    CHECK(plain.interior_bound() == v);
+    CHECK(tight.labels() < plain.labels());
+    const Found a = search(tight), b = search(plain);
+    CHECK(a.stats.complete);
+    CHECK(b.stats.complete);
+    CHECK(canonical_set(a, tight.nb()) == canonical_set(b, plain.nb()));
+    CHECK(a.stats.nodes <= b.stats.nodes);
   }
 }
