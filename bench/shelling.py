@@ -46,6 +46,8 @@ def table(a, w):
                     "build_user_s": round(user, 2) if k == d["levels"] else "",
                     "file_bytes": d["file_bytes"] if k == d["levels"] else "",
                     "bytes_per_boundary": round(d["bytes_per_boundary"], 1) if k == d["levels"] else "",
+                    "peak_rss_mib": round(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024)
+                    if k == d["levels"] else "",
                     "greedy": a.greedy})
 
 
@@ -95,7 +97,7 @@ def main():
         p.add_argument("--csv", default="")
     a = ap.parse_args()
     fields = {"table": ["n", "boundaries", "thesis", "agree", "level_time_s", "build_wall_s",
-                        "build_user_s", "file_bytes", "bytes_per_boundary", "greedy"],
+                        "build_user_s", "file_bytes", "bytes_per_boundary", "peak_rss_mib", "greedy"],
               "mesh": ["boundary", "found", "hexes", "interior_vertices", "search_hexes",
                        "buffer_hexes", "table_hexes", "found_after_s", "improvements", "expanded",
                        "hits", "time_s", "user_s", "table"],

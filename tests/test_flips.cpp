@@ -197,6 +197,43 @@ TEST_CASE("flips: a row whose new edge is already an edge is refused (rule 3)") 
   CHECK(refused_for_edge > 0);
 }
 
+TEST_CASE("flips: a pair of the hexahedron already in a forbidden relation is refused (rule 1)") {
+  // The corner cell of the 2x2x2 block, as a flip of 3 faces around a
+  // vertex, fits the block's own relations. Each pair of its old vertices
+  // that is no edge of the glued faces is then put, by hand, into a
+  // relation the pair's kind forbids: an interior diagonal into E, D_Q or
+  // D_H, a diagonal of a new face into E or D_H. Each must be refused.
+  const Polycube p = polycube(block(2, 2, 2));
+  sym::QuadGraph g;
+  const auto flips = flips_of(p, Pattern::Corner, g);
+  const Flip* f = flip_removing(flips, p, {0, 0, 0});
+  REQUIRE(f != nullptr);
+  const int n = static_cast<int>(p.data.points.size()) + 1, w = bits::words_for(n);
+  std::vector<bits::Word> mem(PairRelations::size_words(n, w));
+  PairRelations rel(mem.data(), n, w);
+  rel.init(p.data.quads);
+  REQUIRE(shell::compatible(*f, rel));
+  const std::vector<bits::Word> fitting = mem;
+  int refused = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j) {
+      const cube::PairKind k = cube::kind[i][j];
+      if (!f->old_vertex(i) || !f->old_vertex(j) || k == cube::PairKind::Edge) continue;
+      const int a = f->hex[i], b = f->hex[j];
+      if (rel.has(PairRelations::DQ, a, b)) continue;  // a glued face's diagonal
+      for (PairRelations::Rel r : {PairRelations::E, PairRelations::DQ, PairRelations::DH}) {
+        if (k == cube::PairKind::FaceDiagonal && r == PairRelations::DQ) continue;  // rule 2's
+        mem = fitting;
+        rel.add_pair(r, a, b);
+        INFO("positions " << i << ", " << j << ", relation " << r);
+        CHECK_FALSE(shell::compatible(*f, rel));
+        ++refused;
+      }
+    }
+  // 3 interior diagonals x 3 relations, 3 new faces' old diagonals x 2.
+  CHECK(refused == 15);
+}
+
 TEST_CASE("flips: every compatible flip on the bundled boundaries leaves a sphere; flip_for_hex finds it again") {
   for (const char* name : {"pyramid.mesh", "spindle.mesh", "block_2x2x1.mesh", "block_3x1x1.mesh"}) {
     INFO(name);
