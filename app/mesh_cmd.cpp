@@ -70,7 +70,7 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, std::ostrea
     human << (st.interrupted ? "INTERRUPTED: " : "") << "no mesh found"
           << (st.exhausted ? " (the search ran out of regions)" : "") << "\n";
   human << "  " << st.expanded << " regions expanded, " << st.nodes << " kept, " << st.lookups
-        << " table lookups, " << st.hits << " hits (" << st.direct << " finished directly, "
+        << " table lookups, " << plural(st.hits, "hit", "hits") << " (" << st.direct << " finished directly, "
         << st.buffered << " through a buffer layer), " << st.time_s << " s\n";
   human.unsetf(std::ios::floatfield);
   if (!error.empty()) std::cerr << "hexcp mesh: " << error << "\n";

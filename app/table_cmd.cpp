@@ -120,9 +120,9 @@ int table_build(const std::vector<std::string>& args) {
   InterruptGuard guard;
   const bool complete = b.run(r.max_hexes, InterruptGuard::flag(),
                               [](const shell::TableLevelStats& s, std::uint64_t done, std::uint64_t total) {
-    std::cerr << "  level " << s.level << ": " << s.boundaries << " new boundaries from " << done
-              << " of the " << total << " of level " << s.level - 1;
-    if (done == total) std::cerr << ", done in " << s.time_s << " s";
+    std::cerr << "  level " << s.level << ": " << plural(s.boundaries, "new boundary", "new boundaries")
+              << " from " << done << " of the " << total << " states of level " << s.level - 1;
+    if (done == total) std::cerr << ", done in " << std::fixed << std::setprecision(3) << s.time_s << " s";
     std::cerr << "\n";
   });
   if (b.levels_done() == start && !complete) {
