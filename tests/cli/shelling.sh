@@ -78,6 +78,11 @@ rc=0; out="$("$hexcp" table info "$data/cube.mesh" 2>&1)" || rc=$?
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --json 2>/dev/null)" || fail "mesh exited $?"
 json "$out" 'assert d["found"] and d["hexes"] == d["search_hexes"] + d["buffer_hexes"] + d["table_hexes"], d' "mesh --json"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the spindle's mesh"
+# the same directory again: refused (exit 2) unless --overwrite
+rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" 2>&1)" || rc=$?
+[[ $rc -eq 2 ]] && grep -qF -- "--overwrite" <<<"$out" || fail "mesh into a used directory: exit $rc: $out"
+"$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --overwrite --quiet >/dev/null 2>&1 ||
+  fail "mesh --overwrite exited $?"
 
 # Ctrl-C: the search without a table only closes cubes and goes on; SIGINT stops it cleanly
 rc=0; out="$(timeout --preserve-status -s INT 2 "$hexcp" mesh "$data/pyramid.mesh" --json 2>/dev/null)" || rc=$?
