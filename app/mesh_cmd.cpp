@@ -34,6 +34,10 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "max-hexes,H", po::value(&r->opt.max_hexes)->default_value(0),
       "only meshes with fewer hexahedra (0: any)")(
       "max-flips", po::value(&r->opt.max_flips)->default_value(80), "flips of the search at most")(
+      "descent-budget", po::value(&r->opt.completion.descent_budget)->default_value(200),
+      "regions a descent may visit when a stored shelling does not fit")(
+      "descent-slack", po::value(&r->opt.completion.descent_slack)->default_value(2),
+      "hexahedra a descent may use beyond the stored shelling's")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
       "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
@@ -44,9 +48,11 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   if (!parse("mesh", "BOUNDARY [--table FILE] [--time-limit S] [-o DIR] [--json]", args, desc, pos,
              vm, status))
     return false;
+  const shell::CompletionOptions& c = r->opt.completion;
   if (r->opt.time_limit_s < 0 || r->opt.max_hexes < 0 || r->opt.max_flips < 1 ||
-      r->opt.max_flips > 4000) {
-    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000\n";
+      r->opt.max_flips > 4000 || c.descent_budget < 0 || c.descent_slack < 0 || c.descent_slack > 64) {
+    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000, "
+              << "--descent-budget >= 0, 0 <= --descent-slack <= 64\n";
     *status = exit_usage;
     return false;
   }
