@@ -101,10 +101,8 @@ Pattern pattern_of(unsigned glued) {
     case 2: return Pattern::TwoFaces;
     case 3: {
       // Three faces around a vertex, or a row (which holds two opposite faces).
-      const int a = std::countr_zero(glued);
-      const unsigned rest = glued & ~bit(a);
-      const bool row = (glued & bit(cube::opposite_face[a])) ||
-                       (rest & bit(cube::opposite_face[std::countr_zero(rest)]));
+      bool row = false;
+      for (int f = 0; f < 6; ++f) row = row || ((glued & bit(f)) && (glued & bit(cube::opposite_face[f])));
       return row ? Pattern::Strip : Pattern::Corner;
     }
     case 4: return Pattern::FourFaces;
