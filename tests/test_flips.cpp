@@ -234,7 +234,7 @@ TEST_CASE("flips: a pair of the hexahedron already in a forbidden relation is re
   CHECK(refused == 15);
 }
 
-TEST_CASE("flips: every compatible flip on the bundled boundaries leaves a sphere; flip_for_hex finds it again") {
+TEST_CASE("flips: every compatible flip on the bundled boundaries leaves a sphere, and flip_for_hex finds it again") {
   for (const char* name : {"pyramid.mesh", "spindle.mesh", "block_2x2x1.mesh", "block_3x1x1.mesh"}) {
     INFO(name);
     const QuadMesh m = boundary(name);

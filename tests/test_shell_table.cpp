@@ -89,7 +89,7 @@ TEST_CASE("table: Table 5.1's counts up to 7 hexahedra") {
   for (int k = 1; k <= 7; ++k) CHECK(t.up_to_level(k) == expected[k - 1]);
 }
 
-TEST_CASE("table: blocks are found at their level; the spindle and the pyramid are not in it") {
+TEST_CASE("table: blocks are found at their level, the spindle and the pyramid are not in it") {
   const shell::ShellTable t = shell::ShellTable::open(table_file(7));
   for (auto [name, level] : {std::tuple{"cube.mesh", 1}, std::tuple{"block_2x1x1.mesh", 2},
                              std::tuple{"block_3x1x1.mesh", 3}, std::tuple{"block_2x2x1.mesh", 4}}) {
