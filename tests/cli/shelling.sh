@@ -85,7 +85,14 @@ rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/m
   fail "mesh --overwrite exited $?"
 
 # Ctrl-C: the search without a table only closes cubes and goes on; SIGINT stops it cleanly
-rc=0; out="$(timeout --preserve-status -s INT 2 "$hexcp" mesh "$data/pyramid.mesh" --json 2>/dev/null)" || rc=$?
+# (the signal is sent once the search has said its first progress line, so that a slow start, as in
+# the sanitizer build on a loaded machine, is not interrupted before its handler is set)
+"$hexcp" mesh "$data/pyramid.mesh" --json >"$tmp/int.out" 2>"$tmp/int.err" &
+pid=$!
+for _ in $(seq 600); do [[ -s "$tmp/int.err" ]] && break; sleep 0.1; done
+kill -INT "$pid"
+rc=0; wait "$pid" || rc=$?
+out="$(cat "$tmp/int.out")"
 [[ $rc -eq 130 ]] || fail "mesh after SIGINT exited $rc, expected 130"
 json "$out" 'assert d["interrupted"] is True, d' "mesh after SIGINT"
 echo "shelling.sh: ok"
