@@ -31,6 +31,7 @@ endif()
 
 # The layers, each a library that depends only on those below it:
 #   mesh  <-  symmetry (plain)  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
+#                               <-  shelling (beside model)                                        <-  hexcp
 # Regina (Debian: regina-normal-dev) decides whether a mesh is a ball; without
 # it the build still works and says it cannot decide.
 option(HEXCP_REGINA "Use Regina to recognise 3-balls, if found" ON)
@@ -75,6 +76,12 @@ foreach(src IN LISTS HEXCP_SYMMETRY_PLAIN)
 endforeach()
 add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
 target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
+
+# shelling/: the Chapter 5 engine (quad flips, shelling search, table of
+# small shellable boundaries), beside model/: mesh/ and symmetry/ only.
+file(GLOB HEXCP_SHELLING_SOURCES CONFIGURE_DEPENDS shelling/*.cpp)
+add_library(hexcp_shelling STATIC ${HEXCP_SHELLING_SOURCES})
+target_link_libraries(hexcp_shelling PUBLIC hexcp_symmetry hexcp_mesh)
 
 file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
@@ -141,7 +148,7 @@ endif()
 file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 list(REMOVE_ITEM HEXCP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(hexcp_app STATIC ${HEXCP_APP_SOURCES})
-target_link_libraries(hexcp_app PUBLIC hexcp_search Boost::program_options)
+target_link_libraries(hexcp_app PUBLIC hexcp_search hexcp_shelling Boost::program_options)
 target_compile_definitions(hexcp_app PUBLIC HEXCP_VERSION="${PROJECT_VERSION}")
 add_executable(hexcp app/main.cpp)
 target_link_libraries(hexcp PRIVATE hexcp_app)

@@ -24,6 +24,9 @@ const char* usage =
     "  quality MESH...             scaled Jacobian of the hexahedra (as VTK's vtkMeshQuality)\n"
     "  untangle BOUNDARY MESH -o OUT\n"
     "                              move the interior vertices until every hexahedron is valid\n"
+    "  shell BOUNDARY -H H [-V V]  every shellable mesh (by quad flips), each class up to symmetry once\n"
+    "  table build|info            the table of boundaries shellable with at most n hexahedra\n"
+    "  mesh BOUNDARY [--table T]   find one mesh by quad flips and the table (thesis 5.2)\n"
     "\n"
     "files: MEDIT .mesh (1-based; VTK hexahedron order), Wavefront .obj, .off; .vtk out.\n";
 
@@ -39,6 +42,9 @@ int run_command(const std::string& cmd, const std::vector<std::string>& args) {
     if (cmd == "bound") return hexcp::app::cmd_bound(args);
     if (cmd == "quality") return hexcp::app::cmd_quality(args);
     if (cmd == "untangle") return hexcp::app::cmd_untangle(args);
+    if (cmd == "shell") return hexcp::app::cmd_shell(args);
+    if (cmd == "table") return hexcp::app::cmd_table(args);
+    if (cmd == "mesh") return hexcp::app::cmd_mesh(args);
   } catch (const std::exception& e) {
     std::cerr << "hexcp " << cmd << ": " << e.what() << "\n";
     return hexcp::app::exit_usage;

@@ -15,6 +15,8 @@
 // that gains labels grows by appending rows.
 #pragma once
 
+#include <vector>
+
 #include "mesh/hex_pattern.hpp"
 #include "mesh/pair_bits.hpp"
 #include "mesh/problem.hpp"
@@ -46,6 +48,17 @@ class PairRelations {
     }
   }
 
+  /// The same from a list of quads over labels below n, for a caller
+  /// without a Problem (the shelling engine's surfaces).
+  void init(const std::vector<Quad>& quads) {
+    bits::clear(mem_, static_cast<int>(size_words(n_, w_)));
+    for (const Quad& q : quads)
+      for (int i = 0; i < 4; ++i) {
+        add_pair(E, q[i], q[(i + 1) & 3]);
+        if (i < 2) add_pair(DQ, q[i], q[i + 2]);
+      }
+  }
+
   /// D_Q(v) | D_H(v): the labels that may not be at edge distance from v.
   const bits::Word* not_edge(int v) const { return mem_ + static_cast<std::size_t>(v) * 2 * w_; }
   /// E(v) | D_H(v): the labels that may not be at face-diagonal distance.
@@ -74,6 +87,13 @@ class PairRelations {
         if (k != cube::PairKind::Edge) set_pair(kA, h[i], h[j]);
         if (k != cube::PairKind::FaceDiagonal) set_pair(kB, h[i], h[j]);
       }
+  }
+
+  /// Adds the pair (a, b) to relation r (it must be in no other: the three
+  /// are disjoint; adding it twice to r changes nothing).
+  void add_pair(Rel r, int a, int b) {
+    if (r != E) set_pair(kA, a, b);
+    if (r != DQ) set_pair(kB, a, b);
   }
 
   /// Labels u such that (a, u) cannot be a pair of kind k in a new

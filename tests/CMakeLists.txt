@@ -3,7 +3,7 @@ include(doctest)
 file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hexcp_tests main.cpp oracle.cpp ${HEXCP_TEST_SOURCES})
 target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcp_tests PRIVATE hexcp_search doctest::doctest)
+target_link_libraries(hexcp_tests PRIVATE hexcp_search hexcp_shelling doctest::doctest)
 target_compile_definitions(hexcp_tests PRIVATE
   HEXCP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HEXCP_BINARY="$<TARGET_FILE:hexcp>")
@@ -56,4 +56,9 @@ set_tests_properties(fuzz.readers PROPERTIES TIMEOUT 120)
 # No function outside tests/ longer than 60 lines (scripts/function_length.py), in every folder of
 # C++ code.
 add_test(NAME style.function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_length.py
-         ${PROJECT_SOURCE_DIR} app search mesh examples model propagators branchers symmetry bench)
+         ${PROJECT_SOURCE_DIR} app search mesh examples model propagators branchers symmetry shelling bench)
+
+# The shelling benchmark harness, in a smoke mode (the table up to 5 hexahedra).
+add_test(NAME bench.shelling_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/shelling.py $<TARGET_FILE:hexcp>
+         table --to 5 --dir ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "5,74,74,True")
