@@ -1,12 +1,25 @@
 // hexcp — search: MeshClasses.
 #include "search/classes.hpp"
 
+#include <numeric>
+#include <stdexcept>
+
 #include "symmetry/mesh_class.hpp"
 
 namespace hexcp {
 
-MeshClasses::MeshClasses(const QuadMesh& boundary)
-    : nb_(boundary.num_vertices()), group_(sym::automorphisms(boundary)) {}
+MeshClasses::MeshClasses(const QuadMesh& boundary) : nb_(boundary.num_vertices()) {
+  try {
+    group_ = sym::automorphisms(boundary);
+  } catch (const std::length_error&) {
+    // Over a million elements: BoundaryLexLeader breaks nothing either, so
+    // every mesh is its own class.
+    sym::SurfaceMap id;
+    id.image.resize(nb_);
+    std::iota(id.image.begin(), id.image.end(), 0);
+    group_ = {id};
+  }
+}
 
 std::uint64_t MeshClasses::orbit_size(const std::vector<Hex>& hexes) const {
   const std::vector<sym::SurfaceMap> identity{group_.front()};

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <stdexcept>
 
 #include "mesh/hex_pattern.hpp"
 #include "symmetry/automorphisms.hpp"
@@ -69,7 +70,12 @@ BoundarySymmetry::BoundarySymmetry(const QuadMesh& boundary)
     }
   }
   for (int q = 0; q < nq; ++q) order_.push_back(breadth_first(quads_, q, by_edge));
-  const std::vector<SurfaceMap> group = automorphisms(boundary);
+  std::vector<SurfaceMap> group;
+  try {
+    group = automorphisms(boundary);
+  } catch (const std::length_error&) {
+    return;  // over a million elements (many isomorphic components): no symmetry breaking
+  }
   for (std::size_t e = 1; e < group.size(); ++e) {  // group[0] is the identity
     Element g;
     g.image = group[e].image;
