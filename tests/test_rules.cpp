@@ -75,6 +75,24 @@ Support support_of(const oracle::Oracle& o, const Scenario& sc) {
   return s;
 }
 
+/// Replays `placed` on the boundary of pb (every label of the universe, no
+/// precedence) and picks one of the open front quads at random (one draw of
+/// rng): *g gets its glued labels. False if the front is closed.
+bool glue_at_random_open_quad(const Problem& pb, const std::vector<Hex>& placed, std::mt19937& rng, prop::Glued* g) {
+  PartialMesh m;
+  HeapArena a;
+  PartialMesh::Parts parts;
+  parts.precedence = false;
+  REQUIRE(m.init(a, pb, parts));
+  for (const Hex& h : placed) REQUIRE(m.add_hex(a, h));
+  std::vector<int> open;
+  for (int r = 0; r < m.front().records(); ++r)
+    if (m.front().is_open(r)) open.push_back(r);
+  if (open.empty()) return false;
+  *g = glued_labels(m, open[rng() % open.size()]);
+  return true;
+}
+
 /// Scenarios from the meshes of one instance (seeded, so the same each run).
 std::vector<Scenario> scenarios(const Problem& pb, unsigned seed, int count) {
   const Found f = search(pb);
@@ -91,16 +109,7 @@ std::vector<Scenario> scenarios(const Problem& pb, unsigned seed, int count) {
     if (along) {
       sc.g = {next[0], next[1], next[2], next[3]};
     } else {
-      PartialMesh m;
-      HeapArena a;
-      PartialMesh::Parts parts;
-      parts.precedence = false;
-      REQUIRE(m.init(a, pb, parts));
-      for (const Hex& h : sc.placed) REQUIRE(m.add_hex(a, h));
-      std::vector<int> open;
-      for (int r = 0; r < m.front().records(); ++r)
-        if (m.front().is_open(r)) open.push_back(r);
-      sc.g = glued_labels(m, open[rng() % open.size()]);
+      REQUIRE(glue_at_random_open_quad(pb, sc.placed, rng, &sc.g));  // a prefix has open quads
     }
     for (int i = 4; i < 8; ++i)
       if (rng() % 3 == 0) sc.fixes.push_back({i, along && rng() % 2 ? next[i] : static_cast<int>(rng() % pb.labels())});
@@ -142,17 +151,7 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
     }
     if (sc.placed.empty()) continue;
     // The state after the walk (replayed: the walk's space may have failed).
-    PartialMesh m;
-    HeapArena a;
-    PartialMesh::Parts parts;
-    parts.precedence = false;
-    REQUIRE(m.init(a, pb, parts));
-    for (const Hex& h : sc.placed) REQUIRE(m.add_hex(a, h));
-    std::vector<int> open;
-    for (int r = 0; r < m.front().records(); ++r)
-      if (m.front().is_open(r)) open.push_back(r);
-    if (open.empty()) continue;
-    sc.g = glued_labels(m, open[rng() % open.size()]);
+    if (!glue_at_random_open_quad(pb, sc.placed, rng, &sc.g)) continue;
     out.push_back(sc);
   }
   return out;
