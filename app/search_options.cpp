@@ -73,6 +73,8 @@ void add_rule_options(po::options_description& desc, const char* symmetry_defaul
       "interior-label symmetry breaking: builtin (in the brancher)|propagator (InteriorPrecedence)|"
       "gecode (precede() per hexahedron)|none")(
       "no-front-bound", "only the limit H: do not prune when the hexahedra left cannot close the front")(
+      "no-front-vertex-bound",
+      "do not prune when the hexahedra left cannot cover the front's vertices (ceil(d/c) each)")(
       "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
       "no-label-bound", "labels nb + V instead of nb + min(V, 4 (H - 1)) (to measure the bound)")(
       "no-manifold", "allow pinched vertices and edges (meshes of pseudo-manifolds too)")(
@@ -123,6 +125,7 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   };
   mo->front = vm["front"].as<std::string>();
   mo->front_bound = vm.count("no-front-bound") == 0;
+  mo->front_vertex_bound = vm.count("no-front-vertex-bound") == 0;
   mo->front_lookahead = vm.count("no-front-lookahead") == 0;
   mo->label_bound = vm.count("no-label-bound") == 0;
   mo->manifold = vm.count("no-manifold") == 0;

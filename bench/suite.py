@@ -23,6 +23,7 @@ STRATEGIES = [
     ("gecode-precede", ["--precedence", "gecode"]),
     ("no-lookahead", ["--no-front-lookahead"]),
     ("no-front-bound", ["--no-front-bound"]),
+    ("no-front-vertex-bound", ["--no-front-vertex-bound"]),
     ("2-threads", ["--threads", "2"]),
 ]
 SMOKE_STRATEGIES = ["default", "fewest-newest", "in-order", "decreasing", "2-threads"]

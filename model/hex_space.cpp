@@ -15,6 +15,7 @@
 #include "propagators/forbidden_edges.hpp"
 #include "propagators/front_bound.hpp"
 #include "propagators/front_lookahead.hpp"
+#include "propagators/front_vertex_bound.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
 #include <memory>
@@ -81,6 +82,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     GECODE_ES_FAIL(EdgeDiagonalDisjoint::post(home, x, s, k));
     GECODE_ES_FAIL(FaceMatch::post(home, x, s, k));
     GECODE_ES_FAIL(FrontBound::post(home, x, s, k, pb_.slots(), r_.front_bound));
+    if (r_.front_vertex_bound) GECODE_ES_FAIL(FrontVertexBound::post(home, s, k, pb_.slots()));
     if (r_.front_lookahead) GECODE_ES_FAIL(FrontLookahead::post(home, x, s, k));
     if (r_.manifold) GECODE_ES_FAIL(Manifold::post(home, x, s, k));
     if (r_.bipartite) GECODE_ES_FAIL(Bipartite::post(home, x, s, k));
@@ -104,6 +106,7 @@ std::vector<std::string> RuleSet::names() const {
   std::vector<std::string> r{"edge-diagonal-disjoint", "distinct-vertices", "face-match", "hex-limit"};
   if (label_bound) r.push_back("label-bound");
   if (front_bound) r.push_back("front-bound");
+  if (front_vertex_bound) r.push_back("front-vertex-bound");
   if (front_lookahead) r.push_back("front-lookahead");
   if (manifold) r.push_back("manifold");
   if (const char* p = precedence_name(precedence)) r.push_back(p);
@@ -123,6 +126,7 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.homology = on(opt.homology);
   r.forbidden_edges = !opt.forbidden_edges.empty();
   r.front_bound = opt.front_bound;
+  r.front_vertex_bound = opt.front_vertex_bound;
   r.front_lookahead = opt.front_lookahead;
   r.manifold = opt.manifold;
   r.precedence = opt.precedence;

@@ -42,6 +42,9 @@ struct ModelOptions {
   /// Fail when the hexahedra left cannot close the front (6 quads each);
   /// off: only the limit H (propagators/front_bound.hpp).
   bool front_bound = true;
+  /// Fail when the hexahedra left cannot cover the front's vertices (each
+  /// front vertex needs ceil(d / c) more; propagators/front_vertex_bound.hpp).
+  bool front_vertex_bound = true;
   /// Fail when a front quad has a free vertex without candidates.
   bool front_lookahead = true;
   /// No pinched vertex or edge (propagators/manifold.hpp); off: meshes of
@@ -74,6 +77,7 @@ struct ModelOptions {
 /// The rules actually posted for a problem and options (Auto resolved).
 struct RuleSet {
   bool front_bound = true;
+  bool front_vertex_bound = true;
   bool front_lookahead = true;
   bool manifold = true;
   Precedence precedence = Precedence::Builtin;

@@ -60,8 +60,9 @@ std::string difference(const std::set<MeshKey>& model, const std::set<MeshKey>& 
 }
 
 ModelOptions rules(Switch bipartite, Switch homology, bool bound = true, bool lookahead = true,
-                   bool manifold = false) {
+                   bool manifold = false, bool vertex_bound = true) {
   ModelOptions mo;
+  mo.front_vertex_bound = vertex_bound;
   mo.manifold = manifold;
   mo.bipartite = bipartite;
   mo.homology = homology;
@@ -125,11 +126,13 @@ std::string compare_with_model(const Instance& x) {
   const auto t1 = std::chrono::steady_clock::now();
   const Problem pb(x.boundary, Limits{x.h, x.v});
   std::size_t model_count = 0;
-  for (auto [bound, lookahead] : {std::pair{true, true}, std::pair{false, false},
-                                  std::pair{true, false}, std::pair{false, true}}) {
+  for (auto [bound, lookahead, vertex] :
+       {std::tuple{true, true, true}, std::tuple{false, false, false}, std::tuple{true, false, true},
+        std::tuple{false, true, false}, std::tuple{true, true, false}, std::tuple{false, false, true}}) {
     CAPTURE(bound);
     CAPTURE(lookahead);
-    const auto found = model_meshes(pb, rules(Switch::Off, Switch::Off, bound, lookahead));
+    CAPTURE(vertex);
+    const auto found = model_meshes(pb, rules(Switch::Off, Switch::Off, bound, lookahead, false, vertex));
     CHECK_MESSAGE(found == all, difference(found, all));
     if (bound && lookahead) model_count = found.size();
   }

@@ -31,6 +31,7 @@
 #include "propagators/face_match.hpp"
 #include "propagators/front_bound.hpp"
 #include "propagators/front_lookahead.hpp"
+#include "propagators/front_vertex_bound.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
 #include "model_util.hpp"
@@ -128,6 +129,7 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
     NullSink sink;
     ModelOptions walk;
     walk.manifold = false;  // pinched partial meshes too: more dead ends for the look-ahead
+    walk.front_vertex_bound = false;  // fronts it rejects too: dead ends for it
     HexSpace space(pb, walk, sink);
     Scenario sc;
     const int steps = 1 + static_cast<int>(rng() % std::max(1, pb.slots() - 1));
@@ -295,6 +297,11 @@ void front_bound_claims(const RuleSpace& s, const Problem& pb) {
   CHECK(6 - known_new >= c_min);  // else it fails
 }
 
+void vertex_bound_claims(const RuleSpace& s, const Problem& pb) {
+  const PartialMesh& m = s.mesh();
+  CHECK(prop::FrontVertexBound::least_hexes(m.front(), m.labels_used()) <= pb.slots() - m.num_hexes());
+}
+
 void lookahead_claims(const RuleSpace& s, const Problem&) {
   const PartialMesh& m = s.mesh();
   const int glued = m.front().find(s.x[0].val(), s.x[2].val());
@@ -343,6 +350,11 @@ std::vector<Rule> rules(const Problem& pb) {
          return prop::FrontBound::post(home, x, st, k, slots, true);
        },
        Invariant::None, plain, front_bound_claims},
+      {"FrontVertexBound", nullptr,
+       [slots](Gecode::Space& home, const prop::HexVars&, const prop::MeshStateHandle& st, int k) {
+         return prop::FrontVertexBound::post(home, st, k, slots);
+       },
+       Invariant::None, plain, vertex_bound_claims},
       {"FrontLookahead", nullptr, poster<prop::FrontLookahead>(), Invariant::None, plain, lookahead_claims},
       {"Bipartite", prop::Bipartite::glued, poster<prop::Bipartite>(), Invariant::Bipartite, colours,
        bipartite_claims},
@@ -426,5 +438,43 @@ TEST_CASE("rules: each rule alone removes only labels no valid completion uses (
   run_instance("block_2x2x1.mesh", 6, 1, 10, 100, effects, true);
   run_instance("block_2x2x1.mesh", 5, 2, 11, 100, effects, true);
   run_instance("block_3x1x1.mesh", 5, 1, 12, 100, effects, true);
-  require_effects(effects, {"FrontLookahead", "FrontBound", "EdgeDiagonalDisjoint", "FaceMatch"});
+  require_effects(effects, {"FrontLookahead", "FrontBound", "FrontVertexBound", "EdgeDiagonalDisjoint", "FaceMatch"});
+}
+
+TEST_CASE("rules: FrontVertexBound counts the hexahedra a front's vertices need") {
+  // At the boundary: the cube's 8 corners (3 quads, one clique) need 1
+  // hexahedron; the 2x1x1 block's 4 valence-4 vertices need 2 each: 2
+  // hexahedra; the 2x2x2 block's 18 valence-4 vertices: (8 + 36) / 8 -> 6,
+  // where "6 quads per hexahedron" gives 4 (its meshes have 8).
+  for (auto [name, least] : {std::pair{"cube.mesh", 1L}, std::pair{"block_2x1x1.mesh", 2L},
+                             std::pair{"block_3x1x1.mesh", 3L}, std::pair{"block_2x2x2.mesh", 6L}}) {
+    CAPTURE(name);
+    const Problem pb(boundary(name), Limits{8, 4});
+    const RuleSpace s(pb, PartialMesh::Parts{});
+    CHECK(prop::FrontVertexBound::least_hexes(s.mesh().front(), s.mesh().labels_used()) == least);
+  }
+  // Along every mesh the search finds, the bound never exceeds the
+  // hexahedra that are left: the rule never cuts a mesh.
+  for (auto [name, h, v] : {std::tuple{"block_3x1x1.mesh", 10, 4}, std::tuple{"block_2x2x1.mesh", 10, 2},
+                            std::tuple{"block_2x1x1.mesh", 8, 6}}) {
+    CAPTURE(name);
+    const Problem pb(boundary(name), Limits{h, v});
+    ModelOptions mo;
+    mo.front_vertex_bound = false;
+    mo.manifold = false;
+    const Found f = search(pb, mo);
+    REQUIRE(!f.meshes.empty());
+    long tight = 0;
+    for (const auto& mesh : f.meshes) {
+      RuleSpace s(pb, PartialMesh::Parts{});
+      for (std::size_t k = 0; k < mesh.size(); ++k) {
+        const long least = prop::FrontVertexBound::least_hexes(s.mesh().front(), s.mesh().labels_used());
+        const long left = static_cast<long>(mesh.size() - k);
+        CHECK(least <= left);
+        tight += least == left;
+        REQUIRE(s.fold(mesh[k]));
+      }
+    }
+    CHECK(tight > 0);  // the bound is reached: a bound one higher would cut meshes
+  }
 }

@@ -124,6 +124,9 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
     mo = {};
     mo.front_lookahead = false;
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
+    mo = {};
+    mo.front_vertex_bound = false;
+    CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
   }
 }
 
