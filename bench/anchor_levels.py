@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """hexcp against the hand-written anchor backtracker, level by level, on one core.
 
-  bench/anchor_levels.py HEXCP [--anchor BIN] [--series NAME,...] [--cap SECONDS]
+  bench/anchor_levels.py HEXCP [--anchor BIN] [--series NAME,...] [--cap SECONDS] [--cpu N]
                          [--out PREFIX] [--smoke] [-- EXTRA hexcp flags]
 
 Series (thesis 4.1.4): pyramid-V (Schneiders' pyramid, -H 200 -V level), pyramid-H (-H level
@@ -45,14 +45,17 @@ def anchor_binary(hexcp, given):
     return out
 
 
+CPU = "0"  # --cpu
+
+
 def timed(cmd, cap):
-    """Runs cmd pinned to CPU 0 under /usr/bin/time; returns (json of the last stdout line, cpu s,
+    """Runs cmd pinned to CPU --cpu (default 0) under /usr/bin/time; returns (json of the last stdout line, cpu s,
     wall s, peak KiB, finished)."""
     tf = tempfile.NamedTemporaryFile(delete=False)
     tf.close()
     full = ["/usr/bin/time", "-f", "%U %S %M", "-o", tf.name]
     if shutil.which("taskset"):
-        full += ["taskset", "-c", "0"]
+        full += ["taskset", "-c", CPU]
     t0 = time.time()
     try:
         p = subprocess.run(full + cmd, capture_output=True, text=True, timeout=2 * cap)
@@ -162,7 +165,11 @@ def main():
     ap.add_argument("--cap", type=float, default=600)
     ap.add_argument("--out", default="bench/results/anchor_levels")
     ap.add_argument("--smoke", action="store_true", help="two small levels of one series")
+    ap.add_argument("--cpu", default="0", help="the CPU both programs are pinned to (two series can run "
+                    "at once on two CPUs)")
     a = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    global CPU
+    CPU = a.cpu
     a.extra = extra
     a.data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "data")
     anchor = anchor_binary(a.hexcp, a.anchor)

@@ -1,62 +1,23 @@
 // hexcp — propagators: FrontVertexBound.
 #include "propagators/front_vertex_bound.hpp"
 
+#include "mesh/front_corners.hpp"
+
 using namespace Gecode;
 
 namespace hexcp::prop {
 
-namespace {
-
-constexpr int max_examined = 16;  ///< more quads around a label: c(a) = 3 unexamined
-
-/// The two neighbours of a in one open quad around it.
-struct Sides {
-  int u, w;
-};
-
-/// Whether two quads around a may be faces of one hexahedron at a: exactly
-/// one common neighbour of a.
-bool may_share(const Sides& p, const Sides& q) {
-  const int common = (p.u == q.u) + (p.u == q.w) + (p.w == q.u) + (p.w == q.w);
-  return common == 1;
-}
-
-/// The largest clique (at most 3) of "may_share" among s[0..d-1].
-int largest_clique(const Sides* s, int d) {
-  int best = 1;
-  for (int i = 0; i < d; ++i)
-    for (int j = i + 1; j < d; ++j) {
-      if (!may_share(s[i], s[j])) continue;
-      best = 2;
-      for (int k = j + 1; k < d; ++k)
-        if (may_share(s[i], s[k]) && may_share(s[j], s[k])) return 3;
-    }
-  return best;
-}
-
-}  // namespace
-
-int FrontVertexBound::hexes_at(const Front& front, int a) {
-  if (!front.touches(a)) return 0;
-  Sides s[max_examined];
-  int d = 0;
-  front.for_each_around(a, [&](int r, int i) {
-    if (d < max_examined) s[d] = {front[r].v[(i + 1) & 3], front[r].v[(i + 3) & 3]};
-    ++d;
-  });
-  const int c = d > max_examined ? 3 : largest_clique(s, d);
-  return (d + c - 1) / c;
-}
-
 long FrontVertexBound::least_hexes(const Front& front, int labels) {
   long need = 0;
-  for (int a = 0; a < labels; ++a) need += hexes_at(front, a);
+  for (int a = 0; a < labels; ++a) need += corner_need(front, a);
   return (need + 7) / 8;
 }
 
-ExecStatus FrontVertexBound::post(Home, const MeshStateHandle& s, int hex, int slots) {
-  const PartialMesh& m = s.mesh();
-  return least_hexes(m.front(), m.labels_used()) > slots - hex ? ES_FAILED : ES_OK;
+ExecStatus FrontVertexBound::post(Home home, const MeshStateHandle& s, int hex, int slots) {
+  const long left = slots - hex;
+  // need(a) <= d(a) and the d(a) sum to 4 F: nothing to count while 4 F <= 8 left.
+  if (s.mesh().front().size() <= 2 * left) return ES_OK;
+  return (s.state().front_need(home) + 7) / 8 > left ? ES_FAILED : ES_OK;
 }
 
 }  // namespace hexcp::prop

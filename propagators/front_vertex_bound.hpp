@@ -32,9 +32,14 @@
 // construction, so the rule is a test when the brancher creates hexahedron
 // k (R = slots - k hexahedra left, k included); a partial mesh that fails it
 // fails at the commit that completed the hexahedron before. `--no-front-
-// vertex-bound` switches it off. State: none. Cost: one walk of the open
-// quads around each label in use (4 per quad) and the clique test, at most
-// 16^3 / 6 pairs of checks per label (a handful in practice).
+// vertex-bound` switches it off. State: none. Cost: nothing while the front
+// has at most 2 R quads (need(a) <= d(a), and the d(a) sum to 4 F: the bound
+// cannot fail; so nothing where H does not bind, as in a bound by interior
+// vertices); else one walk of the open quads around each label in use (4
+// per quad) and the clique test, at most 16^3 / 6 pairs of checks per label
+// (a handful in practice), for the 8 corners of each hexahedron folded in:
+// the state keeps the sum up to date (MeshState::front_need), since only
+// the corners of a new hexahedron change their open quads.
 #pragma once
 
 #include <gecode/kernel.hh>
@@ -46,10 +51,9 @@ namespace hexcp::prop {
 
 class FrontVertexBound {
  public:
-  /// need(a) for label a of the front (0 if no open quad has corner a).
-  static int hexes_at(const Front& front, int a);
   /// The fewest hexahedra that can close the front: ceil(sum need / 8)
-  /// over labels 0..labels-1.
+  /// over labels 0..labels-1 (need: mesh/front_corners.hpp), computed from
+  /// scratch (the rule reads the state's running sum, MeshState::front_need).
   static long least_hexes(const Front& front, int labels);
   /// Fails if hexahedra hex..slots-1 cannot close the front of s.
   static Gecode::ExecStatus post(Gecode::Home home, const MeshStateHandle& s, int hex, int slots);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 
+#include "mesh/front_corners.hpp"
 #include "mesh/glue_candidates.hpp"
 
 namespace hexcp::prop {
@@ -29,6 +30,11 @@ MeshState::MeshState(Gecode::Space& home, MeshState& o) : LocalObject(home, o) {
   mesh_.copy_from(arena, o.mesh_);
   state_copies.fetch_add(1, std::memory_order_relaxed);
   state_bytes.fetch_add(mesh_.bytes_used(), std::memory_order_relaxed);
+  if (o.needed_) {
+    needed_ = true;
+    need_sum_ = o.need_sum_;
+    need_.copy_from(arena, o.need_, 4);
+  }
   if (!o.scored_) return;
   scored_ = true;
   if (mesh_.front().records() == o.mesh_.front().records()) {
@@ -50,7 +56,30 @@ bool MeshState::add_hex(Gecode::Space& home, const Hex& h) {
   const bool kept = kept_for_ == mesh_.num_hexes() && kept_hex_ == h;
   kept_for_ = -1;
   scored_ = false;
-  return mesh_.add_hex(arena, h, kept ? &kept_ : nullptr);
+  if (!mesh_.add_hex(arena, h, kept ? &kept_ : nullptr)) return false;
+  if (needed_) {
+    // Only the corners of h gained or lost open quads.
+    need_.resize(arena, mesh_.labels_used());
+    for (int i = 0; i < 8; ++i) {
+      need_sum_ -= need_[h[i]];
+      need_[h[i]] = static_cast<std::uint16_t>(corner_need(mesh_.front(), h[i]));
+      need_sum_ += need_[h[i]];
+    }
+  }
+  return true;
+}
+
+long MeshState::front_need(Gecode::Space& home) {
+  if (needed_) return need_sum_;
+  SpaceArena arena(home);
+  need_.resize(arena, mesh_.labels_used());
+  need_sum_ = 0;
+  for (int a = 0; a < mesh_.labels_used(); ++a) {
+    need_[a] = static_cast<std::uint16_t>(corner_need(mesh_.front(), a));
+    need_sum_ += need_[a];
+  }
+  needed_ = true;
+  return need_sum_;
 }
 
 const GlueScore* MeshState::front_scores(Gecode::Space& home) {

@@ -80,6 +80,11 @@ class MeshState : public Gecode::LocalObject {
   /// vertices of a hexahedron glued to it, by the pair relations
   /// (mesh/glue_candidates.hpp); computed once per state (copies keep them).
   const GlueScore* front_scores(Gecode::Space& home);
+  /// The sum over the front's labels of the hexahedra each still needs
+  /// (mesh/front_corners.hpp, for FrontVertexBound): computed at the first
+  /// call, then kept up to date by add_hex at the new hexahedron's corners
+  /// (copies keep it).
+  long front_need(Gecode::Space& home);
   /// Scratch words for a rule's computation (valid until the next call).
   bits::Word* scratch(Gecode::Space& home, std::size_t words);
   /// Z2Homology's reduction of the new quads of the complete hexahedron
@@ -103,6 +108,9 @@ class MeshState : public Gecode::LocalObject {
   PartialMesh mesh_;
   Store<GlueScore> scores_;  ///< per front record (closed ones: anything)
   bool scored_ = false;
+  Store<std::uint16_t> need_;  ///< per label, while needed_
+  long need_sum_ = 0;
+  bool needed_ = false;
   Store<bits::Word> scratch_;
   Z2Reduction kept_;
   Store<bits::Word> kept_rows_;

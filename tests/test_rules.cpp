@@ -469,6 +469,8 @@ TEST_CASE("rules: FrontVertexBound counts the hexahedra a front's vertices need"
       RuleSpace s(pb, PartialMesh::Parts{});
       for (std::size_t k = 0; k < mesh.size(); ++k) {
         const long least = prop::FrontVertexBound::least_hexes(s.mesh().front(), s.mesh().labels_used());
+        // The state's running sum (updated at each fold, from the first call on) is the count.
+        CHECK((s.state.state().front_need(s) + 7) / 8 == least);
         const long left = static_cast<long>(mesh.size() - k);
         CHECK(least <= left);
         tight += least == left;

@@ -32,16 +32,24 @@ std::string bytes_of(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+/// Files of the test run, removed when it ends.
+struct RunFiles {
+  std::map<int, std::string> paths;
+  ~RunFiles() {
+    for (const auto& [n, path] : paths) std::remove(path.c_str());
+  }
+};
+
 /// A table of n levels, built once per test run and written to a file.
 const std::string& table_file(int n) {
-  static std::map<int, std::string> files;
-  auto it = files.find(n);
-  if (it != files.end()) return it->second;
+  static RunFiles files;
+  auto it = files.paths.find(n);
+  if (it != files.paths.end()) return it->second;
   shell::TableBuilder b;
   REQUIRE(b.run(n));
   const std::string path = temp_path("table" + std::to_string(n) + ".bin");
   b.write(path);
-  return files[n] = path;
+  return files.paths[n] = path;
 }
 
 QuadMesh surface_mesh(const std::vector<Quad>& quads, bool reversed) {
