@@ -1,6 +1,8 @@
 // hexcp — mesh core: the hexahedra a front's labels still need.
 #include "mesh/front_corners.hpp"
 
+#include <bit>
+
 namespace hexcp {
 
 namespace {
@@ -19,17 +21,24 @@ bool may_share(const Sides& p, const Sides& q) {
   return common == 1;
 }
 
-/// The largest clique (at most 3) of "may_share" among s[0..d-1].
+/// The largest clique (at most 3) of "may_share" among s[0..d-1], d <= 16:
+/// the pairs as bit masks, then a triangle is a sharing pair (i, j) with a
+/// common sharing partner.
 int largest_clique(const Sides* s, int d) {
-  int best = 1;
+  unsigned adj[max_examined] = {};
+  bool pair = false;
   for (int i = 0; i < d; ++i)
-    for (int j = i + 1; j < d; ++j) {
-      if (!may_share(s[i], s[j])) continue;
-      best = 2;
-      for (int k = j + 1; k < d; ++k)
-        if (may_share(s[i], s[k]) && may_share(s[j], s[k])) return 3;
-    }
-  return best;
+    for (int j = i + 1; j < d; ++j)
+      if (may_share(s[i], s[j])) {
+        adj[i] |= 1u << j;
+        adj[j] |= 1u << i;
+        pair = true;
+      }
+  if (!pair) return 1;
+  for (int i = 0; i < d; ++i)
+    for (unsigned m = adj[i] & ~((2u << i) - 1); m; m &= m - 1)
+      if (adj[i] & adj[std::countr_zero(m)]) return 3;
+  return 2;
 }
 
 }  // namespace

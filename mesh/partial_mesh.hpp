@@ -40,6 +40,9 @@ class PartialMesh {
     bool colours = false;     ///< keep the colour classes (Bipartite)
     bool cycles = false;      ///< keep the 2-cycle basis (Z2Homology)
     bool precedence = true;   ///< interior labels are used in order
+    /// The corners' needs are kept from the root (FrontVertexBound; read by
+    /// the space's state, propagators/mesh_state.hpp, not by PartialMesh).
+    bool needs = false;
   };
 
   /// The boundary of `pb` alone. False if a part kept already fails on the

@@ -157,6 +157,7 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   parts.colours = rules.bipartite;
   parts.cycles = rules.homology;
   parts.precedence = rules.precedence != Precedence::None;
+  parts.needs = rules.front_vertex_bound;
   bool ok = false;
   auto* state = new (*this) prop::MeshState(*this, pb, parts, &ok);
   state_ = prop::MeshStateHandle(state);

@@ -23,6 +23,10 @@ MeshState::MeshState(Gecode::Home home, const Problem& pb, PartialMesh::Parts pa
     : LocalObject(home) {
   SpaceArena arena(home);
   *ok = mesh_.init(arena, pb, parts);
+  // From the root on, so that no path computes them from scratch (a lazy
+  // first computation is repeated by every recomputation from a copy made
+  // before it).
+  if (*ok && parts.needs) (void)front_need(home);
 }
 
 MeshState::MeshState(Gecode::Space& home, MeshState& o) : LocalObject(home, o) {
