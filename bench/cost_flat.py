@@ -2,11 +2,11 @@
 """Per-node cost and bytes copied per clone against the limits (issue 10 goal): the same tree
 searched with a limit that does not bind raised, and levels of V side by side.
 
-  bench/cost_flat.py HEXCP [--runs 3] [--csv OUT.csv] [--json OUT.json]
+  bench/cost_flat.py HEXCP [--runs 3] [--cpu N] [--csv OUT.csv] [--json OUT.json]
 
 Rows: Schneiders' pyramid at V <= 9 with H <= 30, 60, 200 (the tree is the same: only the limit
 grows), the same with --no-label-bound (labels nb + V and the slots of the pair bound), and
-H <= 200 at V <= 7..10. Each run on one thread, pinned to CPU 0 (taskset) under /usr/bin/time;
+H <= 200 at V <= 7..10. Each run on one thread, pinned to CPU --cpu (default 0, taskset) under /usr/bin/time;
 the fastest of --runs is kept. Columns: nodes, seconds, microseconds per node, state bytes per
 copy (hexcp's JSON), state copies, peak memory.
 """
@@ -15,12 +15,15 @@ import argparse, csv, json, os, shutil, subprocess, sys, tempfile, time
 DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", "data")
 
 
+CPU = "0"
+
+
 def run(hexcp, h, v, flags):
     tf = tempfile.NamedTemporaryFile(delete=False)
     tf.close()
     cmd = ["/usr/bin/time", "-f", "%M", "-o", tf.name]
     if shutil.which("taskset"):
-        cmd += ["taskset", "-c", "0"]
+        cmd += ["taskset", "-c", CPU]
     cmd += [hexcp, "search", os.path.join(DATA, "pyramid.mesh"), "-H", str(h), "-V", str(v), "-t", "1", "-q",
             "--json"] + flags
     p = subprocess.run(cmd, capture_output=True, text=True, check=True)
@@ -34,9 +37,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("hexcp")
     ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--cpu", default="0", help="the CPU the runs are pinned to")
     ap.add_argument("--csv", default="")
     ap.add_argument("--json", default="")
     a = ap.parse_args()
+    global CPU
+    CPU = a.cpu
     cases = [(h, 9, []) for h in (30, 60, 200)] + [(h, 9, ["--no-label-bound"]) for h in (30, 60, 200)]
     cases += [(200, v, []) for v in (7, 8, 10)]
     rows = []
