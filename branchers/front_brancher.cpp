@@ -114,7 +114,7 @@ class FrontBrancher : public Brancher {
     for (Int::ViewValues<Int::IntView> v(x_[pos]); v(); ++v)
       if (!opt_.builtin_precedence || v.val() < mesh().nb() || fresh.offer(v.val())) values.push_back(v.val());
     opt_.value_order->order(values);
-    if (values.empty()) return new FrontChoice(*this, FrontChoice::Broken, 1);  // fresh labels fit alike  // fresh labels fit alike
+    if (values.empty()) return new FrontChoice(*this, FrontChoice::Broken, 1);  // fresh labels fit alike
     auto* c = new FrontChoice(*this, FrontChoice::Vertex, static_cast<unsigned>(values.size()));
     c->hex = hex_;
     c->pos = pos;

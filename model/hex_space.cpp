@@ -157,7 +157,9 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   parts.colours = rules.bipartite;
   parts.cycles = rules.homology;
   parts.precedence = rules.precedence != Precedence::None;
-  parts.needs = rules.front_vertex_bound;
+  // FrontVertexBound's needs, kept from the root where H is the limit (the
+  // rule is then read at most nodes); else counted when first read.
+  parts.needs = rules.front_vertex_bound && pb.slots() == pb.limits().max_hexes;
   bool ok = false;
   auto* state = new (*this) prop::MeshState(*this, pb, parts, &ok);
   state_ = prop::MeshStateHandle(state);

@@ -82,9 +82,10 @@ class MeshState : public Gecode::LocalObject {
   const GlueScore* front_scores(Gecode::Space& home);
   /// The sum over the front's labels of the hexahedra each still needs
   /// (mesh/front_corners.hpp, for FrontVertexBound): computed at the root
-  /// if the parts ask for it (PartialMesh::Parts::needs), else at the first
-  /// call; then kept up to date by add_hex at the new hexahedron's corners
-  /// (copies keep it).
+  /// if the parts ask for it (PartialMesh::Parts::needs: the model asks
+  /// where H is the limit), else at the first call (which every
+  /// recomputation from an older copy repeats); then kept up to date by
+  /// add_hex at the new hexahedron's corners (copies keep it).
   long front_need(Gecode::Space& home);
   /// Scratch words for a rule's computation (valid until the next call).
   bits::Word* scratch(Gecode::Space& home, std::size_t words);
