@@ -10,7 +10,9 @@ H <= 200 at V <= 7..10. Each run on one thread, pinned to CPU --cpu (default 0, 
 the fastest of --runs is kept. Columns: nodes, seconds, microseconds per node, state bytes per
 copy (hexcp's JSON), state copies, peak memory.
 """
-import argparse, csv, json, os, shutil, subprocess, sys, tempfile, time
+import argparse, json, os, shutil, subprocess, tempfile
+
+from results_io import write_rows
 
 DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", "data")
 
@@ -58,15 +60,7 @@ def main():
                "peak_kib": best["peak_kib"]}
         rows.append(row)
         print(row, flush=True)
-    if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump({"command": sys.argv, "date": time.strftime("%Y-%m-%d %H:%M:%S"), "rows": rows}, f, indent=1)
-
+    write_rows(rows, a.csv, a.json)
 
 if __name__ == "__main__":
     main()

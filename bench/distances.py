@@ -8,7 +8,9 @@ Instances: the pyramid at V <= 9 (H 200) and at H <= 10 (V 200), the spindle at 
 Settings: c_d in 1, 2, 4, 8, 16, 32 with a_d = 2, then a_d in 1, 4, 8 with c_d = 2. The node counts
 do not change with the distances (the same tree); only the time does.
 """
-import argparse, csv, json, os, shutil, subprocess, sys, time
+import argparse, json, os, shutil, subprocess
+
+from results_io import write_rows
 
 DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", "data")
 INSTANCES = [("pyramid V<=9", "pyramid.mesh", 200, 9), ("pyramid H<=10", "pyramid.mesh", 10, 200),
@@ -50,15 +52,7 @@ def main():
                 r["time_vs_default"] = round(r["time_s"] / ref, 3)
     for r in rows:
         print(r)
-    if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
-    if a.json:
-        with open(a.json, "w") as f:
-            json.dump({"command": sys.argv, "date": time.strftime("%Y-%m-%d %H:%M:%S"), "rows": rows}, f, indent=1)
-
+    write_rows(rows, a.csv, a.json)
 
 if __name__ == "__main__":
     main()
