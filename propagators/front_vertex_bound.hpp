@@ -32,14 +32,16 @@
 // construction, so the rule is a test when the brancher creates hexahedron
 // k (R = slots - k hexahedra left, k included); a partial mesh that fails it
 // fails at the commit that completed the hexahedron before. `--no-front-
-// vertex-bound` switches it off. State: none. Cost: nothing while the front
-// has at most 2 R quads (need(a) <= d(a), and the d(a) sum to 4 F: the bound
-// cannot fail; so nothing where H does not bind, as in a bound by interior
-// vertices); else one walk of the open quads around each label in use (4
-// per quad) and the clique test, at most 16^3 / 6 pairs of checks per label
-// (a handful in practice), for the 8 corners of each hexahedron folded in:
-// the state keeps the sum up to date (MeshState::front_need), since only
-// the corners of a new hexahedron change their open quads.
+// vertex-bound` switches it off.
+//
+// State: none of its own; the partial-mesh state keeps each label's need
+// and their sum (MeshState::front_need), updated at the 8 corners of each
+// hexahedron folded in (only they change their open quads): from the root
+// where H is the limit (a bound by hexahedra), else from the first count.
+// Cost: nothing while the front has at most 2 R quads (need(a) <= d(a), and
+// the d(a) sum to 4 F: the bound cannot fail); the first count walks the
+// open quads around each label in use; each update, 8 walks and clique tests
+// (at most 16^3 / 6 pair checks, a handful in practice).
 #pragma once
 
 #include <gecode/kernel.hh>
