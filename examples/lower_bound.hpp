@@ -80,6 +80,23 @@ inline unsigned threads_option(int argc, char** argv) {
       int_option(argc, argv, "--threads", 0, 0, static_cast<int>(max_threads())));
 }
 
+/// Whether the arguments ask for --help (-h). Throws std::invalid_argument
+/// for an argument that is not one of the options (each with its value,
+/// which the option's reader checks).
+inline bool wants_help(int argc, char** argv) {
+  static const char* const flags[] = {"--interior", "--hexes", "--threads", "--data"};
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) return true;
+    bool known = false;
+    for (const char* f : flags) known = known || !std::strcmp(argv[i], f);
+    if (!known)
+      throw std::invalid_argument(std::string("unknown argument '") + argv[i] +
+                                  "' (options: --interior K, --hexes K, --threads T, --data DIR; --help)");
+    if (++i == argc) throw std::invalid_argument(std::string(argv[i - 1]) + " wants a value");
+  }
+  return false;
+}
+
 /// Runs an example's body; an error (a missing data file, a bad option)
 /// ends it with a message and status 2.
 template <class Body>
@@ -107,6 +124,14 @@ struct LowerBoundExample {
 /// would contradict it), 2 on an error.
 inline int lower_bound_main(int argc, char** argv, const LowerBoundExample& e) {
   return guarded(e.program, [&] {
+    if (wants_help(argc, argv)) {
+      std::printf("usage: %s [--interior K] [--hexes K] [--threads T] [--data DIR]\n"
+                  "proves that %s has no hexahedral mesh with at most K interior vertices (default %d)\n"
+                  "and none with at most K hexahedra (default %d), level by level; T threads (0 = all\n"
+                  "cores); DIR holds %s. Exit 1 if a mesh is found below the thesis's bounds.\n",
+                  e.program, e.title, e.interior, e.hexes, e.file);
+      return 0;
+    }
     const QuadMesh boundary = bundled(e.file, argc, argv);
     const int interior = int_option(argc, argv, "--interior", e.interior, 0, 1000);
     const int hexes = int_option(argc, argv, "--hexes", e.hexes, 1, 1000);

@@ -24,6 +24,12 @@ foreach(ex pyramid_lower_bound spindle_lower_bound)
   add_test(NAME example.${ex} COMMAND ${ex} --interior 5 --hexes 6 --threads 2)
   set_tests_properties(example.${ex} PROPERTIES TIMEOUT 120
     PASS_REGULAR_EXPRESSION "proven here: no mesh with at most 5 interior vertices, none with at most 6 hexahedra")
+  add_test(NAME example.${ex}.help COMMAND ${ex} --help)
+  set_tests_properties(example.${ex}.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: ${ex} \\[--interior K\\]")
+  # An unknown argument is refused (status 2), not ignored.
+  add_test(NAME example.${ex}.bad_argument COMMAND sh -c
+    "out=$(\"$0\" --interior 3 --bogus 2>&1); s=$?; echo \"$out\"; test $s -eq 2 && echo \"$out\" | grep -q \"unknown argument '--bogus'\""
+    $<TARGET_FILE:${ex}>)
 endforeach()
 
 # The benchmark harness, in a smoke mode (the cube, two levels).
