@@ -137,20 +137,6 @@ void symmetry_info(const QuadMesh& m, SurfaceInfo* info) {
   for (std::size_t q = 0; q < o.quad.size(); ++q) info->quad_orbits[o.quad[q]].push_back(static_cast<long>(q) + 1);
 }
 
-/// Orbits as a JSON list of lists.
-std::string orbits_json(const std::vector<std::vector<long>>& orbits) {
-  std::string s = "[";
-  for (const auto& o : orbits) {
-    s += s.size() > 1 ? ",[" : "[";
-    for (std::size_t i = 0; i < o.size(); ++i) {
-      if (i) s += ",";
-      s += std::to_string(o[i]);
-    }
-    s += "]";
-  }
-  return s + "]";
-}
-
 SurfaceInfo surface_info(const QuadMesh& m, const Problem& pb) {
   SurfaceInfo info;
   info.verdict = existence(m, &info.known, &info.exists);
@@ -197,8 +183,8 @@ void print_info_json(const std::string& file, const QuadMesh& m, const Problem& 
   j.str("homology_reason", info.homology.reason);
   j.num("automorphisms", info.group_order)
       .num("orientation_preserving", info.orientation_preserving)
-      .raw("vertex_orbits", orbits_json(info.vertex_orbits))
-      .raw("quad_orbits", orbits_json(info.quad_orbits));
+      .num_lists("vertex_orbits", info.vertex_orbits)
+      .num_lists("quad_orbits", info.quad_orbits);
   std::cout << j.dump() << "\n";
 }
 
@@ -308,14 +294,11 @@ std::vector<long> one_based(const std::vector<int>& v) {
   return out;
 }
 
-/// Edges as a JSON list of pairs of 1-based vertex numbers.
-std::string one_based_edges(const std::vector<std::array<int, 2>>& e) {
-  std::string out = "[";
-  for (auto [a, b] : e) {
-    out += out.size() > 1 ? ",[" : "[";
-    out += std::to_string(a + 1) + "," + std::to_string(b + 1) + "]";
-  }
-  return out + "]";
+/// Edges as pairs of 1-based vertex numbers.
+std::vector<std::vector<long>> one_based_edges(const std::vector<std::array<int, 2>>& e) {
+  std::vector<std::vector<long>> out;
+  for (auto [a, b] : e) out.push_back({a + 1L, b + 1L});
+  return out;
 }
 
 /// "pinched at vertices 4 8 and edges 4-8 (not a manifold: ...)", 1-based as in the file.
@@ -354,7 +337,7 @@ void print_check_json(const std::string& file, const CheckedSolution& c, bool to
         .boolean("mirrored", r.mirrored)
         .boolean("pinched", c.pinches.pinched())
         .nums("pinched_vertices", one_based(c.pinches.vertices))
-        .raw("pinched_edges", one_based_edges(c.pinches.edges))
+        .num_lists("pinched_edges", one_based_edges(c.pinches.edges))
         .strs("failures", failures_of(c));
     if (topology)
       j.boolean("bipartite", c.topology.bipartite)

@@ -48,10 +48,15 @@ class Json {
   }
   template <class T>
   Json& nums(const std::string& k, const std::vector<T>& v) {
+    return raw(k, num_list(v));
+  }
+  /// A list of lists of numbers.
+  template <class T>
+  Json& num_lists(const std::string& k, const std::vector<std::vector<T>>& v) {
     std::string s = "[";
     for (size_t i = 0; i < v.size(); ++i) {
       if (i) s += ',';
-      s += std::to_string(v[i]);
+      s += num_list(v[i]);
     }
     return raw(k, s + "]");
   }
@@ -68,6 +73,15 @@ class Json {
   }
 
  private:
+  template <class T>
+  static std::string num_list(const std::vector<T>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i) s += ',';
+      s += std::to_string(v[i]);
+    }
+    return s + "]";
+  }
   std::vector<std::pair<std::string, std::string>> items_;
 };
 

@@ -18,8 +18,6 @@
 #include "propagators/front_vertex_bound.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
-#include <memory>
-
 #include "symmetry/boundary_lex_leader.hpp"
 #include "symmetry/interior_precedence.hpp"
 
