@@ -66,7 +66,8 @@ endif()
 # symmetry/ without Gecode (automorphisms, isomorphism, canonical codes and
 # forms): its own library, under the rules and the shelling engine.
 set(HEXCP_SYMMETRY_PLAIN symmetry/quad_graph.cpp symmetry/automorphisms.cpp
-    symmetry/canonical_code.cpp symmetry/mesh_class.cpp symmetry/boundary_symmetry.cpp)
+    symmetry/canonical_code.cpp symmetry/mesh_class.cpp symmetry/boundary_symmetry.cpp
+    symmetry/sibling_dominance.cpp)
 add_library(hexcp_symmetry STATIC ${HEXCP_SYMMETRY_PLAIN})
 target_link_libraries(hexcp_symmetry PUBLIC hexcp_mesh)
 

@@ -257,7 +257,7 @@ void BoundCommand::report_level(const Level& l) {
         << std::setprecision(2) << st.time_s << " s"
         << (l.non_balls ? ", " + plural(l.non_balls, "non-ball mesh", "non-ball meshes") : "")
         << (l.written.empty() ? "" : ", written to " + l.written + " (" + l.quality + ")")
-        << (st.rules.boundary_symmetry ? ", symmetry of the boundary broken (" + std::to_string(st.group_order) +
+        << (st.rules.breaks_symmetry() ? ", symmetry of the boundary broken (" + std::to_string(st.group_order) +
                                              " automorphisms)"
                                        : "")
         << "\n";
@@ -272,7 +272,7 @@ void BoundCommand::report_level(const Level& l) {
       .unum("failures", st.failures)
       .real("time_s", st.time_s)
       .unum("non_ball_meshes", l.non_balls)
-      .str("symmetry", st.rules.boundary_symmetry ? "boundary" : "none")
+      .str("symmetry", st.rules.symmetry_name())
       .num("group_order", st.group_order);
   std::cout << j.dump() << std::endl;
 }

@@ -369,7 +369,7 @@ void SearchCommand::report_text(const SearchStats& st) {
     if (!st.complete && !work_dir_.empty())
       human << "  hexcp search --resume " << work_dir_ << " finishes the search\n";
   }
-  if (st.rules.boundary_symmetry)
+  if (st.rules.breaks_symmetry())
     human << "  symmetry: the boundary's " << st.group_order << " automorphisms broken: "
           << plural(st.classes, "class", "classes") << " of meshes (each written once), "
           << st.representatives << " found before removing ties\n";
@@ -411,7 +411,7 @@ void SearchCommand::report_json(const SearchStats& st) const {
       .strs("warnings", st.warnings)
       .raw("quality", geometry_.json())
       .unum("pinched", pinched_)
-      .str("symmetry", st.rules.boundary_symmetry ? "boundary" : "none")
+      .str("symmetry", st.rules.symmetry_name())
       .num("group_order", st.group_order)
       .unum("classes", st.classes)
       .unum("representatives", st.representatives)

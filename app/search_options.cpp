@@ -79,8 +79,9 @@ void add_rule_options(po::options_description& desc, const char* symmetry_defaul
       "no-label-bound", "labels nb + V instead of nb + min(V, 4 (H - 1)) (to measure the bound)")(
       "no-manifold", "allow pinched vertices and edges (meshes of pseudo-manifolds too)")(
       "symmetry", po::value<std::string>()->default_value(symmetry_default),
-      "boundary: break the boundary's automorphisms, find each class of meshes once (with its "
-      "number of meshes); none: find every mesh")(
+      "boundary: break the boundary's automorphisms (dominance against explored siblings), find each "
+      "class of meshes once (with its number of meshes); lex-leader: the same by the earlier lex-leader "
+      "rule on the boundary layer (to compare); none: find every mesh")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
       "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
@@ -130,8 +131,9 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   mo->label_bound = vm.count("no-label-bound") == 0;
   mo->manifold = vm.count("no-manifold") == 0;
   const std::string sym = vm["symmetry"].as<std::string>();
-  if (sym != "boundary" && sym != "none") return bad("--symmetry is boundary or none, not '" + sym + "'");
-  mo->symmetry = sym == "boundary" ? Symmetry::Boundary : Symmetry::None;
+  if (sym != "boundary" && sym != "lex-leader" && sym != "none")
+    return bad("--symmetry is boundary, lex-leader or none, not '" + sym + "'");
+  mo->symmetry = sym == "boundary" ? Symmetry::Boundary : sym == "lex-leader" ? Symmetry::LexLeader : Symmetry::None;
   mo->gecode_distinct = vm.count("gecode-distinct") > 0;
   for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
                              std::tuple{"homology", "no-homology", &mo->homology}}) {

@@ -14,13 +14,14 @@ namespace {
 /// The four kinds of choice the brancher makes.
 class FrontChoice : public Choice {
  public:
-  enum Kind { Glue = 0, Vertex = 1, Solution = 2, Broken = 3 };
+  enum Kind { Glue = 0, Vertex = 1, Solution = 2, Broken = 3, Dominated = 4 };
   Kind kind;
   int hex = 0;              ///< the hexahedron glued or branched on
   int pos = 0;              ///< Vertex: the position in the hexahedron
   /// Glue: labels of v0..v3, then the 8 labels of hexahedron hex - 1 (if
   /// hex > 0); Vertex: the alternatives.
   std::vector<int> values;
+  Hex corners{};            ///< Vertex: the hexahedron's labels at the choice (-1: free)
   std::vector<Hex> hexes;   ///< Solution: the mesh
   int interior = 0;         ///< Solution: interior vertices
 
@@ -30,6 +31,8 @@ class FrontChoice : public Choice {
     Choice::archive(e);
     e << static_cast<int>(kind) << hex << pos << static_cast<int>(values.size());
     for (int v : values) e << v;
+    if (kind == Vertex)
+      for (int v : corners) e << v;
     e << interior << static_cast<int>(hexes.size());
     for (const Hex& h : hexes)
       for (int v : h) e << v;
@@ -42,6 +45,7 @@ class FrontBrancher : public Brancher {
   FrontBrancherOptions opt_;
   Int::IntView x_[8];
   int hex_ = -1;  ///< the hexahedron under construction (-1: none yet)
+  sym::SiblingPath explored_;  ///< with opt_.dominance: the explored siblings of the path
 
   const PartialMesh& mesh() const { return state_.mesh(); }
   bool complete() const {
@@ -61,9 +65,12 @@ class FrontBrancher : public Brancher {
     if (!opt_.heuristic) opt_.heuristic = front_heuristics().front();
     if (!opt_.vertex_order) opt_.vertex_order = vertex_orders().front();
     if (!opt_.value_order) opt_.value_order = value_orders().front();
+    if (opt_.dominance) home.notice(*this, AP_DISPOSE);
   }
 
-  FrontBrancher(Space& home, FrontBrancher& b) : Brancher(home, b), opt_(b.opt_), hex_(b.hex_) {
+  FrontBrancher(Space& home, FrontBrancher& b)
+      : Brancher(home, b), opt_(b.opt_), hex_(b.hex_), explored_(b.explored_) {
+    // (a clone keeps the AP_DISPOSE notice of the original by itself)
     state_.update(home, b.state_);
     if (hex_ >= 0)
       for (int i = 0; i < 8; ++i) x_[i].update(home, b.x_[i]);
@@ -79,6 +86,7 @@ class FrontBrancher : public Brancher {
     if (hex_ >= 0 && !complete()) return vertex_choice();
     if (hex_ >= 0 && mesh().num_hexes() == hex_ && !state_.state().add_hex(home, labels()))
       return new FrontChoice(*this, FrontChoice::Broken, 1);  // cannot happen: the rules check it
+    if (dominated()) return new FrontChoice(*this, FrontChoice::Dominated, 1);
     if (mesh().front().size() == 0) return solution_choice();
     return glue_choice(home);
   }
@@ -118,6 +126,7 @@ class FrontBrancher : public Brancher {
     auto* c = new FrontChoice(*this, FrontChoice::Vertex, static_cast<unsigned>(values.size()));
     c->hex = hex_;
     c->pos = pos;
+    for (int i = 0; i < 8; ++i) c->corners[i] = x_[i].assigned() ? x_[i].val() : -1;
     c->values = std::move(values);
     return c;
   }
@@ -127,6 +136,9 @@ class FrontBrancher : public Brancher {
     e >> kind >> hex >> pos >> nv;
     std::vector<int> values(nv);
     for (int& v : values) e >> v;
+    Hex corners{};
+    if (kind == FrontChoice::Vertex)
+      for (int& v : corners) e >> v;
     e >> interior >> nh;
     std::vector<Hex> hexes(nh);
     for (Hex& h : hexes)
@@ -136,6 +148,7 @@ class FrontBrancher : public Brancher {
     c->hex = hex;
     c->pos = pos;
     c->values = std::move(values);
+    c->corners = corners;
     c->interior = interior;
     c->hexes = std::move(hexes);
     return c;
@@ -164,14 +177,36 @@ class FrontBrancher : public Brancher {
         return glue(home, c);
       case FrontChoice::Vertex:
         if (c.hex != hex_) return ES_FAILED;
+        if (opt_.dominance && a > 0) explore(c, a);
         return me_failed(x_[c.pos].eq(home, c.values[a])) ? ES_FAILED : ES_OK;
       case FrontChoice::Solution:
         opt_.sink->found(c.hexes, c.interior);
         return ES_FAILED;
       case FrontChoice::Broken:
+      case FrontChoice::Dominated:
         break;
     }
     return ES_FAILED;
+  }
+
+  /// Whether the complete hexahedra hold the image of an explored sibling.
+  bool dominated() const {
+    if (!opt_.dominance || !explored_) return false;
+    thread_local std::vector<Hex> hexes;
+    hexes.resize(mesh().num_hexes());
+    for (int k = 0; k < mesh().num_hexes(); ++k) hexes[k] = mesh().hex(k);
+    return opt_.dominance->dominated(hexes, explored_.get());
+  }
+
+  /// Alternatives 0..a-1 of c are explored siblings of the path from now on.
+  void explore(const FrontChoice& c, unsigned a) {
+    auto s = std::make_shared<sym::ExploredSiblings>();
+    s->parent = std::move(explored_);
+    s->hex = c.hex;
+    s->pos = c.pos;
+    s->corners = c.corners;
+    s->values.assign(c.values.begin(), c.values.begin() + a);
+    explored_ = std::move(s);
   }
 
   void print(const Space&, const Choice& ch, unsigned int a, std::ostream& o) const override {
@@ -190,10 +225,17 @@ class FrontBrancher : public Brancher {
       case FrontChoice::Broken:
         o << "broken";
         break;
+      case FrontChoice::Dominated:
+        o << "dominated by an explored sibling";
+        break;
     }
   }
 
   std::size_t dispose(Space& home) override {
+    if (opt_.dominance) {
+      home.ignore(*this, AP_DISPOSE);
+      explored_.~shared_ptr();
+    }
     (void)Brancher::dispose(home);
     return sizeof(*this);
   }

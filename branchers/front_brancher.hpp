@@ -25,8 +25,16 @@
 // carries the hexahedron it follows, which its commit folds in if the space
 // has not (a replayed path commits without propagating in between).
 //
+// With --symmetry dominance it also keeps, for SiblingDominance, the list of
+// the explored siblings of its path (a commit of alternative a > 0 of a
+// vertex choice adds alternatives 0..a-1), and when a hexahedron is complete
+// it asks whether the node is dominated: then its one choice fails. The
+// pruning is SiblingDominance's (symmetry/); only the brancher sees which
+// alternatives were explored, so it carries the list.
+//
 // State: the handle of the partial-mesh state, the 8 views of the
-// hexahedron under construction and its index; all else is the state's.
+// hexahedron under construction and its index, and (with dominance) one
+// shared pointer to the list of explored siblings; all else is the state's.
 #pragma once
 
 #include <gecode/int.hh>
@@ -35,6 +43,7 @@
 #include "branchers/solution_sink.hpp"
 #include "branchers/vertex_order.hpp"
 #include "propagators/hex_rule.hpp"
+#include "symmetry/sibling_dominance.hpp"
 
 namespace hexcp::branch {
 
@@ -56,6 +65,10 @@ struct FrontBrancherOptions {
   SolutionSink* sink = nullptr;    ///< receives every solution (required)
   const HexRules* rules = nullptr; ///< posted on every hexahedron (required; outlives the search)
   int slots = 0;                   ///< the most hexahedra (Problem::slots())
+  /// If set, the brancher records the explored siblings of its path and
+  /// fails a node that holds the image of one (symmetry/sibling_dominance.hpp)
+  /// each time a hexahedron is complete. Outlives the search.
+  const sym::SiblingDominance* dominance = nullptr;
 };
 
 /// Posts the front brancher on the space's partial-mesh state.

@@ -20,6 +20,7 @@
 #include "propagators/z2_homology.hpp"
 #include "symmetry/boundary_lex_leader.hpp"
 #include "symmetry/interior_precedence.hpp"
+#include "symmetry/sibling_dominance.hpp"
 
 using namespace Gecode;
 
@@ -43,6 +44,12 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
   ModelRules(const Problem& pb, const RuleSet& r, const ModelOptions& opt)
       : pb_(pb), r_(r), forbidden_(opt.forbidden_edges) {
     if (r_.boundary_symmetry) symmetry_ = std::make_unique<const sym::BoundarySymmetry>(pb.boundary());
+    if (r_.sibling_dominance) dominance_ = std::make_unique<const sym::SiblingDominance>(pb.boundary());
+  }
+
+  /// For the brancher: null unless the symmetry is broken by dominance.
+  const sym::SiblingDominance* dominance() const {
+    return dominance_ && dominance_->order() > 1 ? dominance_.get() : nullptr;
   }
 
   prop::HexVars start(Space& home, const prop::MeshStateHandle& s, int k, const prop::Glued& g) const override {
@@ -96,6 +103,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
   RuleSet r_;
   const prop::LabelPairs& forbidden_;
   std::unique_ptr<const sym::BoundarySymmetry> symmetry_;  ///< immutable, read by every space
+  std::unique_ptr<const sym::SiblingDominance> dominance_;  ///< immutable, read by every space
 };
 
 }  // namespace
@@ -113,7 +121,12 @@ std::vector<std::string> RuleSet::names() const {
   if (homology) r.push_back("z2-homology");
   if (forbidden_edges) r.push_back("forbidden-edges");
   if (boundary_symmetry) r.push_back("boundary-lex-leader");
+  if (sibling_dominance) r.push_back("sibling-dominance");
   return r;
+}
+
+const char* RuleSet::symmetry_name() const {
+  return sibling_dominance ? "boundary" : boundary_symmetry ? "lex-leader" : "none";
 }
 
 RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
@@ -129,7 +142,14 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   r.manifold = opt.manifold;
   r.precedence = opt.precedence;
   r.boundary_symmetry =
-      opt.symmetry == Symmetry::Boundary && !r.forbidden_edges && opt.precedence != Precedence::None;
+      opt.symmetry == Symmetry::LexLeader && !r.forbidden_edges && opt.precedence != Precedence::None;
+  // Dominance needs each explored sibling's subtree to hold all the meshes
+  // of its partial mesh up to renaming: true with the brancher's built-in
+  // precedence (it offers only canonical labels) and without precedence,
+  // not with a precedence propagator (it prunes siblings the brancher
+  // offered, whose subtrees are then not complete; symmetry/sibling_dominance.hpp).
+  r.sibling_dominance = opt.symmetry == Symmetry::Boundary && !r.forbidden_edges &&
+                        (opt.precedence == Precedence::Builtin || opt.precedence == Precedence::None);
   r.gecode_distinct = opt.gecode_distinct;
   r.label_bound = opt.label_bound;
   const branch::FrontHeuristic* h =
@@ -180,6 +200,7 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   bo.sink = &sink;
   bo.rules = book;
   bo.slots = pb.slots();
+  bo.dominance = book->dominance();
   branch::front_brancher(*this, state_, bo);
 }
 

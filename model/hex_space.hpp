@@ -29,9 +29,12 @@ enum class Switch { Auto, On, Off };
 enum class Precedence { Builtin, Propagator, Gecode, None };
 
 /// Which symmetry of the boundary is broken: none (every mesh of a class is
-/// found), or the boundary's automorphisms (symmetry/boundary_lex_leader.hpp:
-/// at least one mesh per class; the search's class filter keeps one).
-enum class Symmetry { None, Boundary };
+/// found), or the boundary's automorphisms, by dominance against the
+/// explored siblings of the path (Boundary: symmetry/sibling_dominance.hpp)
+/// or by the earlier lex-leader rule on the boundary layer (LexLeader:
+/// symmetry/boundary_lex_leader.hpp; kept to compare). Either keeps at least
+/// one mesh per class; the search's class filter keeps one.
+enum class Symmetry { None, Boundary, LexLeader };
 
 struct ModelOptions {
   /// Front heuristic by name (branchers/front_heuristic.hpp); "" = default.
@@ -86,6 +89,11 @@ struct RuleSet {
   bool homology = false;
   bool forbidden_edges = false;
   bool boundary_symmetry = false;  ///< BoundaryLexLeader posted (the group may still be trivial)
+  bool sibling_dominance = false;  ///< SiblingDominance in the brancher
+  /// Whether the boundary's symmetry is broken (by either method).
+  bool breaks_symmetry() const { return boundary_symmetry || sibling_dominance; }
+  /// "boundary" (dominance), "lex-leader" or "none".
+  const char* symmetry_name() const;
   bool label_bound = true;
   std::string front, vertex_order, value_order;
   std::vector<std::string> names() const;  ///< for reports: every rule on

@@ -225,7 +225,7 @@ SearchStats run_search(const Problem& pb, const ModelOptions& model, const Searc
   // One mesh per class: the callback sees each new class once (it runs
   // under the collector's lock, so the filter needs none of its own).
   std::optional<MeshClasses> classes;
-  if (rules.boundary_symmetry) classes.emplace(pb.boundary());
+  if (rules.breaks_symmetry()) classes.emplace(pb.boundary());
   std::uint64_t delivered = 0;
   const SolutionCallback filtered = [&](std::uint64_t, const std::vector<Hex>& hexes, int interior) {
     if (classes->add(hexes) == 0) return true;

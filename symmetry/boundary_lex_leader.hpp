@@ -8,7 +8,8 @@
 //
 // Sound for every domain and rule of the model (each is invariant under the
 // boundary's automorphisms), not with forbidden edges (the model does not
-// post it then). `--symmetry none` switches it off.
+// post it then). Posted with `--symmetry lex-leader` only: the default method
+// is SiblingDominance (symmetry/sibling_dominance.hpp), which prunes more.
 //
 // State: a pointer to the immutable BoundarySymmetry, shared by all spaces.
 // Wakes on assignments; does nothing until the hexahedron is complete.

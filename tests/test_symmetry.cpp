@@ -1,12 +1,15 @@
-// hexcp tests: the boundary's symmetry broken in the exhaustive search
-// (symmetry/boundary_lex_leader.hpp, search/classes.hpp): every class of
-// meshes is found once, the orbit sizes add up to the plain count, whatever
-// the heuristic or the engine.
+// hexcp tests: the boundary's symmetry broken in the exhaustive search, by
+// the lex-leader rule (symmetry/boundary_lex_leader.hpp) and by dominance
+// against explored siblings (symmetry/sibling_dominance.hpp), with the
+// class filter (search/classes.hpp): every class of meshes is found once,
+// the orbit sizes add up to the plain count, whatever the heuristic or the
+// engine.
 #include <doctest/doctest.h>
 
 #include <set>
 
 #include "branchers/front_heuristic.hpp"
+#include "branchers/vertex_order.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "oracle.hpp"
 #include "search_util.hpp"
@@ -63,7 +66,11 @@ std::set<oracle::MeshKey> classes_of(const Found& f, const std::vector<sym::Surf
 
 }  // namespace
 
+const Symmetry methods[] = {Symmetry::Boundary, Symmetry::LexLeader};
+
 TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain count") {
+  for (const Symmetry method : methods) {
+  CAPTURE(static_cast<int>(method));
   int with_classes = 0;
   for (const Instance& x : instances) {
     CAPTURE(x.name);
@@ -72,9 +79,10 @@ TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain c
     const Problem pb(boundary(x.name), Limits{x.h, x.v});
     const auto group = sym::automorphisms(pb.boundary());
     const Found plain = search(pb, options(x.manifold, Symmetry::None));
-    const Found broken = search(pb, options(x.manifold, Symmetry::Boundary));
+    const Found broken = search(pb, options(x.manifold, method));
     REQUIRE(broken.stats.complete);
-    CHECK(broken.stats.rules.boundary_symmetry);
+    CHECK(broken.stats.rules.boundary_symmetry == (method == Symmetry::LexLeader));
+    CHECK(broken.stats.rules.sibling_dominance == (method == Symmetry::Boundary));
     CHECK(broken.stats.group_order == static_cast<int>(group.size()));
     CHECK(broken.stats.solutions == plain.stats.solutions);
     CHECK(broken.stats.classes == broken.meshes.size());
@@ -93,15 +101,48 @@ TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain c
     with_classes += broken.stats.classes > 1;
   }
   CHECK(with_classes >= 4);
+  }
 }
 
-TEST_CASE("symmetry: the same classes for every front heuristic, thread count and engine") {
+TEST_CASE("symmetry: the same classes for every method, front heuristic, thread count and engine") {
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
   const auto group = sym::automorphisms(pb.boundary());
-  const ModelOptions mo = options(false, Symmetry::Boundary);
-  const Found ref = search(pb, mo);
-  const auto want = classes_of(ref, group, pb.nb());
+  const auto want = classes_of(search(pb, options(false, Symmetry::None)), group, pb.nb());
   REQUIRE(want.size() == 11);
+  for (const Symmetry method : methods) {
+  CAPTURE(static_cast<int>(method));
+  const ModelOptions mo = options(false, method);
+  for (auto p : {Precedence::Builtin, Precedence::Propagator, Precedence::None}) {
+    CAPTURE(static_cast<int>(p));
+    ModelOptions q = mo;
+    q.precedence = p;
+    const Found f = search(pb, q);
+    // The lex-leader needs a precedence; dominance is unsound with a
+    // precedence propagator (see resolve_rules), so it is switched off.
+    const bool on = method == Symmetry::LexLeader ? p != Precedence::None : p != Precedence::Propagator;
+    CHECK(f.stats.rules.breaks_symmetry() == on);
+    if (on || p != Precedence::None) CHECK(f.stats.solutions == 100);  // else: every labelling
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  }
+  // Fresh labels come last in increasing order and first in decreasing:
+  // dominance's renaming is then tried on siblings with fresh labels (one to
+  // one onto interior labels: breaking that loses classes here).
+  for (auto* order : branch::value_orders()) {
+    CAPTURE(order->name());
+    ModelOptions o = mo;
+    o.value_order = order->name();
+    const Found f = search(pb, o);
+    CHECK(f.stats.solutions == 100);
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  }
+  for (auto* order : branch::vertex_orders()) {
+    CAPTURE(order->name());
+    ModelOptions o = mo;
+    o.vertex_order = order->name();
+    const Found f = search(pb, o);
+    CHECK(f.stats.solutions == 100);
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  }
   for (auto* heur : branch::front_heuristics()) {
     CAPTURE(heur->name());
     ModelOptions h = mo;
@@ -121,11 +162,24 @@ TEST_CASE("symmetry: the same classes for every front heuristic, thread count an
     CHECK(f.stats.solutions == 100);
     CHECK(classes_of(f, group, pb.nb()) == want);
   }
+  }
 }
 
-TEST_CASE("symmetry: off with forbidden edges and without value precedence") {
+TEST_CASE("symmetry: dominance prunes more than the lex-leader on the spindle") {
+  // H <= 13 has no mesh: both trees are explored in full (measured: 29,401
+  // nodes with the lex-leader, 9,077 with dominance, 30,976 with neither).
+  const Problem pb(boundary("spindle.mesh"), Limits{13, 60});
+  const Found lex = search(pb, options(true, Symmetry::LexLeader));
+  const Found dom = search(pb, options(true, Symmetry::Boundary));
+  REQUIRE(dom.stats.complete);
+  CHECK(dom.stats.solutions == 0);
+  CHECK(lex.stats.solutions == 0);
+  CHECK(2 * dom.stats.nodes < lex.stats.nodes);
+}
+
+TEST_CASE("symmetry: off with forbidden edges, and with the precedences a method cannot use") {
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
-  ModelOptions mo = options(true, Symmetry::Boundary);
+  ModelOptions mo = options(true, Symmetry::LexLeader);
   mo.forbidden_edges = {{0, 6}};
   CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
   mo.forbidden_edges.clear();
@@ -133,4 +187,15 @@ TEST_CASE("symmetry: off with forbidden edges and without value precedence") {
   CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
   mo.precedence = Precedence::Builtin;
   CHECK(resolve_rules(pb, mo).boundary_symmetry);
+  mo.symmetry = Symmetry::Boundary;
+  CHECK(resolve_rules(pb, mo).sibling_dominance);
+  mo.precedence = Precedence::Propagator;
+  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
+  mo.precedence = Precedence::Gecode;
+  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
+  mo.precedence = Precedence::None;
+  CHECK(resolve_rules(pb, mo).sibling_dominance);
+  mo.precedence = Precedence::Builtin;
+  mo.forbidden_edges = {{0, 6}};
+  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
 }
