@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/json.hpp"
@@ -22,8 +23,24 @@ namespace {
 struct MeshRun {
   std::string file, table_file, out_dir;
   bool json = false, quiet = false, overwrite = false;
+  std::string weights;
   shell::MeshSearchOptions opt;
 };
+
+/// "SC,Q,F" into the three weights of a region's score; false if malformed.
+bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
+  int w[3];
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> w[0] >> c1 >> w[1] >> c2 >> w[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof())
+    return false;
+  for (int x : w)
+    if (x < 0 || x > 10000) return false;
+  o->weight_self_crossings = w[0];
+  o->weight_quads = w[1];
+  o->weight_flips = w[2];
+  return true;
+}
 
 bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   po::options_description desc("options");
@@ -38,6 +55,8 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "regions a descent may visit when a stored shelling does not fit")(
       "descent-slack", po::value(&r->opt.completion.descent_slack)->default_value(2),
       "hexahedra a descent may use beyond the stored shelling's")(
+      "weights", po::value(&r->weights)->default_value("100,1,0"),
+      "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip; smallest first")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
       "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
@@ -53,6 +72,12 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       r->opt.max_flips > 4000 || c.descent_budget < 0 || c.descent_slack < 0 || c.descent_slack > 64) {
     std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000, "
               << "--descent-budget >= 0, 0 <= --descent-slack <= 64\n";
+    *status = exit_usage;
+    return false;
+  }
+  if (!parse_weights(r->weights, &r->opt)) {
+    std::cerr << "hexcp mesh: --weights takes three integers 0..10000, as SC,Q,F (got '" << r->weights
+              << "')\n";
     *status = exit_usage;
     return false;
   }

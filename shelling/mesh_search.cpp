@@ -3,7 +3,7 @@
 
 #include <chrono>
 #include <queue>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "shelling/chords.hpp"
 #include "shelling/shell_search.hpp"
@@ -60,7 +60,7 @@ class BestFirst {
   std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
                       std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>
       queue_;
-  std::unordered_set<std::uint64_t> seen_;
+  std::unordered_map<std::uint64_t, std::uint16_t> seen_;  ///< region -> fewest flips it was met at
   sym::Canonizer canonizer_;
   std::vector<std::uint8_t> code_;
   std::vector<int> canon_, path_;
@@ -111,9 +111,12 @@ class BestFirst {
     const sym::QuadGraph& g = state.graph();
     code_.resize(sym::Canonizer::code_size(g.num_quads()));
     canonizer_.canonical(g, code_.data(), &canon_);
-    if (!seen_.insert(table::code_hash(code_.data(), g.num_quads())).second) {
+    const auto depth = static_cast<std::uint16_t>(state.depth());
+    const auto [at, fresh] = seen_.try_emplace(table::code_hash(code_.data(), g.num_quads()), depth);
+    if (!fresh) {
       ++stats_.repeats;
-      return false;
+      if (at->second <= depth) return false;
+      at->second = depth;  // met again by fewer flips: kept again
     }
     if (opt_.table && g.num_quads() <= opt_.table->max_quads()) {
       ++stats_.lookups;

@@ -11,10 +11,11 @@
 // them; the quads count because the table holds small boundaries and a
 // buffer layer costs one hexahedron per quad. (Measured on the spindle and
 // the pyramid: weighing the flips too finds the first mesh 10-100 times
-// later; docs/shelling.md.) A region met before
-// (up to isomorphism: the 64-bit hash of its canonical code) is not kept
-// again: a heuristic (the partial meshes around it differ), which can only
-// lose meshes, never make one invalid. At every region kept: closed if it
+// later; docs/shelling.md; `hexcp mesh --weights` sets them.) A region met
+// before (up to isomorphism: the 64-bit hash of its canonical code) is not
+// kept again unless it is met by fewer flips (a buffered completion costs
+// flips + quads + table hexahedra): a heuristic (the partial meshes around
+// it differ), which can only lose meshes, never make one invalid. At every region kept: closed if it
 // is a cube, looked up in the table. Every mesh returned is a valid mesh of
 // the 3-ball: flips keep shellings, and a completion is one. With a time
 // limit the search keeps the smallest mesh found until then (regions whose

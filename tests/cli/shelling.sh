@@ -49,6 +49,11 @@ End
 MESH
 rc=0; out="$("$hexcp" mesh "$tmp/odd.mesh" 2>&1)" || rc=$?
 [[ $rc -eq 2 ]] && grep -qF "odd number of quads" <<<"$out" || fail "mesh odd: exit $rc: $out"
+# a malformed --weights: refused with the option named
+for w in "1,2" "1,2,x" "-1,1,1" "1,2,3,4" "1;2;3"; do
+  rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --weights "$w" 2>&1)" || rc=$?
+  [[ $rc -eq 2 ]] && grep -qF -- "--weights" <<<"$out" || fail "mesh --weights $w: exit $rc: $out"
+done
 
 # table: Table 5.1 up to 6 hexahedra, written and read back
 out="$("$hexcp" table build --max-hexes 6 -o "$tmp/t6.bin" --json 2>/dev/null)" || fail "table build exited $?"
@@ -77,6 +82,11 @@ rc=0; out="$("$hexcp" table info "$data/cube.mesh" 2>&1)" || rc=$?
 # mesh: the spindle with the small table; the mesh written passes check and is a ball
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --json 2>/dev/null)" || fail "mesh exited $?"
 json "$out" 'assert d["found"] and d["hexes"] == d["search_hexes"] + d["buffer_hexes"] + d["table_hexes"], d' "mesh --json"
+# other weights of the score: still a valid mesh
+out="$("$hexcp" mesh "$data/pyramid.mesh" --table "$tmp/t6.bin" --weights 100,5,4 -o "$tmp/mesh-w" --json 2>/dev/null)" ||
+  fail "mesh --weights exited $?"
+json "$out" 'assert d["found"], d' "mesh --weights 100,5,4"
+"$hexcp" check "$data/pyramid.mesh" "$tmp/mesh-w/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the weighted mesh"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the spindle's mesh"
 # the same directory again: refused (exit 2) unless --overwrite
 rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" 2>&1)" || rc=$?
