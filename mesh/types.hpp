@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hexcp {
@@ -18,6 +19,18 @@ struct Vec3 {
 
 using Quad = std::array<int, 4>;
 using Hex = std::array<int, 8>;
+
+/// A quad as a vertex set: its 4 labels sorted, 16 bits each (labels below
+/// 65536), so that the same 4 vertices in any order give the same key.
+inline std::uint64_t quad_key(int a, int b, int c, int d) {
+  int v[4] = {a, b, c, d};
+  for (int i = 1; i < 4; ++i)  // insertion sort of 4
+    for (int j = i; j > 0 && v[j - 1] > v[j]; --j) std::swap(v[j - 1], v[j]);
+  std::uint64_t k = 0;
+  for (int x : v) k = k << 16 | static_cast<std::uint16_t>(x);
+  return k;
+}
+inline std::uint64_t quad_key(const Quad& q) { return quad_key(q[0], q[1], q[2], q[3]); }
 
 /// Raw mesh data as read from a file, before any validation. The *_line
 /// vectors hold the 1-based source line of each element (0 if unknown), so

@@ -8,14 +8,6 @@
 
 namespace hexcp::shell {
 
-std::uint64_t quad_key(int a, int b, int c, int d) {
-  int v[4] = {a, b, c, d};
-  std::sort(v, v + 4);
-  std::uint64_t k = 0;
-  for (int x : v) k = k << 16 | static_cast<std::uint16_t>(x);
-  return k;
-}
-
 ShellState::ShellState(const std::vector<Quad>& boundary, int nb, int capacity, bool index_quads)
     : nb_(nb),
       capacity_(std::max(capacity, nb)),

@@ -25,8 +25,7 @@
 namespace hexcp::shell {
 
 /// A quad as a vertex set (sorted labels, 16 bits each).
-std::uint64_t quad_key(int a, int b, int c, int d);
-inline std::uint64_t quad_key(const Quad& q) { return quad_key(q[0], q[1], q[2], q[3]); }
+using hexcp::quad_key;  // mesh/types.hpp
 
 class ShellState {
  public:

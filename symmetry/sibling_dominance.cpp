@@ -14,14 +14,6 @@ namespace {
 constexpr int kFaces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
                               {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
-std::uint64_t face_key(int a, int b, int c, int d) {
-  int v[4] = {a, b, c, d};
-  std::sort(v, v + 4);
-  std::uint64_t k = 0;
-  for (int x : v) k = k << 16 | static_cast<std::uint16_t>(x);
-  return k;
-}
-
 /// The corner of h joined by an edge to corner p off the face holding p
 /// whose vertex set is `face`.
 int off_face_neighbour(const Hex& h, int p, const int face[4]) {
@@ -45,7 +37,7 @@ class Matcher {
     faces_.clear();
     for (int j = 0; j < static_cast<int>(hexes.size()); ++j) {
       const Hex& h = hexes[j];
-      for (const auto& f : kFaces) faces_.push_back({face_key(h[f[0]], h[f[1]], h[f[2]], h[f[3]]), j});
+      for (const auto& f : kFaces) faces_.push_back({quad_key(h[f[0]], h[f[1]], h[f[2]], h[f[3]]), j});
     }
     std::sort(faces_.begin(), faces_.end());
     sigma_.assign(labels, -1);
@@ -130,7 +122,7 @@ class Matcher {
   std::vector<char> taken_;
 
   int untaken_on(const int face[4]) const {
-    const std::uint64_t key = face_key(face[0], face[1], face[2], face[3]);
+    const std::uint64_t key = quad_key(face[0], face[1], face[2], face[3]);
     auto it = std::lower_bound(faces_.begin(), faces_.end(), std::pair<std::uint64_t, int>{key, -1});
     for (; it != faces_.end() && it->first == key; ++it)
       if (!taken_[it->second]) return it->second;
