@@ -11,7 +11,7 @@ namespace hexcp::branch {
 
 namespace {
 
-/// The four kinds of choice the brancher makes.
+/// The five kinds of choice the brancher makes.
 class FrontChoice : public Choice {
  public:
   enum Kind { Glue = 0, Vertex = 1, Solution = 2, Broken = 3, Dominated = 4 };

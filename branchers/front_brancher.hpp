@@ -25,7 +25,7 @@
 // carries the hexahedron it follows, which its commit folds in if the space
 // has not (a replayed path commits without propagating in between).
 //
-// With --symmetry dominance it also keeps, for SiblingDominance, the list of
+// With `--symmetry boundary` it also keeps, for SiblingDominance, the list of
 // the explored siblings of its path (a commit of alternative a > 0 of a
 // vertex choice adds alternatives 0..a-1), and when a hexahedron is complete
 // it asks whether the node is dominated: then its one choice fails. The
