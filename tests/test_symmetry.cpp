@@ -70,37 +70,37 @@ const Symmetry methods[] = {Symmetry::Boundary, Symmetry::LexLeader};
 
 TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain count") {
   for (const Symmetry method : methods) {
-  CAPTURE(static_cast<int>(method));
-  int with_classes = 0;
-  for (const Instance& x : instances) {
-    CAPTURE(x.name);
-    CAPTURE(x.h);
-    CAPTURE(x.v);
-    const Problem pb(boundary(x.name), Limits{x.h, x.v});
-    const auto group = sym::automorphisms(pb.boundary());
-    const Found plain = search(pb, options(x.manifold, Symmetry::None));
-    const Found broken = search(pb, options(x.manifold, method));
-    REQUIRE(broken.stats.complete);
-    CHECK(broken.stats.rules.boundary_symmetry == (method == Symmetry::LexLeader));
-    CHECK(broken.stats.rules.sibling_dominance == (method == Symmetry::Boundary));
-    CHECK(broken.stats.group_order == static_cast<int>(group.size()));
-    CHECK(broken.stats.solutions == plain.stats.solutions);
-    CHECK(broken.stats.classes == broken.meshes.size());
-    CHECK(broken.stats.class_orbits.size() == broken.meshes.size());
-    CHECK(broken.stats.nodes <= plain.stats.nodes);
-    const auto found = classes_of(broken, group, pb.nb());
-    CHECK(found.size() == broken.meshes.size());  // no two representatives of one class
-    CHECK(found == classes_of(plain, group, pb.nb()));  // and none lost
-    // Each class's orbit: the plain meshes of that class.
-    std::map<oracle::MeshKey, std::uint64_t> per_class;
-    for (const auto& m : plain.meshes) ++per_class[class_key(m, group, pb.nb())];
-    for (std::size_t i = 0; i < broken.meshes.size(); ++i)
-      CHECK(per_class[class_key(broken.meshes[i], group, pb.nb())] == broken.stats.class_orbits[i]);
-    for (std::size_t i = 0; i < broken.meshes.size(); ++i)
-      CHECK(check_hex_mesh(pb.boundary(), broken.meshes[i], pb.nb() + broken.interior[i]).valid);
-    with_classes += broken.stats.classes > 1;
-  }
-  CHECK(with_classes >= 4);
+    CAPTURE(static_cast<int>(method));
+    int with_classes = 0;
+    for (const Instance& x : instances) {
+      CAPTURE(x.name);
+      CAPTURE(x.h);
+      CAPTURE(x.v);
+      const Problem pb(boundary(x.name), Limits{x.h, x.v});
+      const auto group = sym::automorphisms(pb.boundary());
+      const Found plain = search(pb, options(x.manifold, Symmetry::None));
+      const Found broken = search(pb, options(x.manifold, method));
+      REQUIRE(broken.stats.complete);
+      CHECK(broken.stats.rules.boundary_symmetry == (method == Symmetry::LexLeader));
+      CHECK(broken.stats.rules.sibling_dominance == (method == Symmetry::Boundary));
+      CHECK(broken.stats.group_order == static_cast<int>(group.size()));
+      CHECK(broken.stats.solutions == plain.stats.solutions);
+      CHECK(broken.stats.classes == broken.meshes.size());
+      CHECK(broken.stats.class_orbits.size() == broken.meshes.size());
+      CHECK(broken.stats.nodes <= plain.stats.nodes);
+      const auto found = classes_of(broken, group, pb.nb());
+      CHECK(found.size() == broken.meshes.size());  // no two representatives of one class
+      CHECK(found == classes_of(plain, group, pb.nb()));  // and none lost
+      // Each class's orbit: the plain meshes of that class.
+      std::map<oracle::MeshKey, std::uint64_t> per_class;
+      for (const auto& m : plain.meshes) ++per_class[class_key(m, group, pb.nb())];
+      for (std::size_t i = 0; i < broken.meshes.size(); ++i)
+        CHECK(per_class[class_key(broken.meshes[i], group, pb.nb())] == broken.stats.class_orbits[i]);
+      for (std::size_t i = 0; i < broken.meshes.size(); ++i)
+        CHECK(check_hex_mesh(pb.boundary(), broken.meshes[i], pb.nb() + broken.interior[i]).valid);
+      with_classes += broken.stats.classes > 1;
+    }
+    CHECK(with_classes >= 4);
   }
 }
 
@@ -109,59 +109,55 @@ TEST_CASE("symmetry: the same classes for every method, front heuristic, thread 
   const auto group = sym::automorphisms(pb.boundary());
   const auto want = classes_of(search(pb, options(false, Symmetry::None)), group, pb.nb());
   REQUIRE(want.size() == 11);
+  // Every class once, and the 100 meshes counted through the orbits.
+  auto same_classes = [&](const Found& f) {
+    CHECK(f.stats.classes == want.size());
+    CHECK(f.stats.solutions == 100);
+    CHECK(classes_of(f, group, pb.nb()) == want);
+  };
   for (const Symmetry method : methods) {
-  CAPTURE(static_cast<int>(method));
-  const ModelOptions mo = options(false, method);
-  for (auto p : {Precedence::Builtin, Precedence::Propagator, Precedence::None}) {
-    CAPTURE(static_cast<int>(p));
-    ModelOptions q = mo;
-    q.precedence = p;
-    const Found f = search(pb, q);
-    // The lex-leader needs a precedence; dominance is unsound with a
-    // precedence propagator (see resolve_rules), so it is switched off.
-    const bool on = method == Symmetry::LexLeader ? p != Precedence::None : p != Precedence::Propagator;
-    CHECK(f.stats.rules.breaks_symmetry() == on);
-    if (on || p != Precedence::None) CHECK(f.stats.solutions == 100);  // else: every labelling
-    CHECK(classes_of(f, group, pb.nb()) == want);
-  }
-  // Fresh labels come last in increasing order and first in decreasing:
-  // dominance's renaming is then tried on siblings with fresh labels (one to
-  // one onto interior labels: breaking that loses classes here).
-  for (auto* order : branch::value_orders()) {
-    CAPTURE(order->name());
-    ModelOptions o = mo;
-    o.value_order = order->name();
-    const Found f = search(pb, o);
-    CHECK(f.stats.solutions == 100);
-    CHECK(classes_of(f, group, pb.nb()) == want);
-  }
-  for (auto* order : branch::vertex_orders()) {
-    CAPTURE(order->name());
-    ModelOptions o = mo;
-    o.vertex_order = order->name();
-    const Found f = search(pb, o);
-    CHECK(f.stats.solutions == 100);
-    CHECK(classes_of(f, group, pb.nb()) == want);
-  }
-  for (auto* heur : branch::front_heuristics()) {
-    CAPTURE(heur->name());
-    ModelOptions h = mo;
-    h.front = heur->name();
-    const Found f = search(pb, h);
-    CHECK(f.stats.classes == want.size());
-    CHECK(f.stats.solutions == 100);
-    CHECK(classes_of(f, group, pb.nb()) == want);
-  }
-  for (auto mode : {ParallelMode::Processes, ParallelMode::Split, ParallelMode::GecodeStealing}) {
-    CAPTURE(static_cast<int>(mode));
-    SearchOptions so;
-    so.threads = 2;
-    so.parallel = mode;
-    const Found f = search_with(pb, mo, so);
-    CHECK(f.stats.classes == want.size());
-    CHECK(f.stats.solutions == 100);
-    CHECK(classes_of(f, group, pb.nb()) == want);
-  }
+    CAPTURE(static_cast<int>(method));
+    const ModelOptions mo = options(false, method);
+    for (auto p : {Precedence::Builtin, Precedence::Propagator, Precedence::None}) {
+      CAPTURE(static_cast<int>(p));
+      ModelOptions q = mo;
+      q.precedence = p;
+      const Found f = search(pb, q);
+      // The lex-leader needs a precedence; dominance is unsound with a
+      // precedence propagator (see resolve_rules), so it is switched off.
+      const bool on = method == Symmetry::LexLeader ? p != Precedence::None : p != Precedence::Propagator;
+      CHECK(f.stats.rules.breaks_symmetry() == on);
+      if (on || p != Precedence::None) CHECK(f.stats.solutions == 100);  // else: every labelling
+      CHECK(classes_of(f, group, pb.nb()) == want);
+    }
+    // Fresh labels come last in increasing order and first in decreasing:
+    // dominance's renaming is then tried on siblings with fresh labels (one
+    // to one onto interior labels: breaking that loses classes here).
+    for (auto* order : branch::value_orders()) {
+      CAPTURE(order->name());
+      ModelOptions o = mo;
+      o.value_order = order->name();
+      same_classes(search(pb, o));
+    }
+    for (auto* order : branch::vertex_orders()) {
+      CAPTURE(order->name());
+      ModelOptions o = mo;
+      o.vertex_order = order->name();
+      same_classes(search(pb, o));
+    }
+    for (auto* heur : branch::front_heuristics()) {
+      CAPTURE(heur->name());
+      ModelOptions o = mo;
+      o.front = heur->name();
+      same_classes(search(pb, o));
+    }
+    for (auto mode : {ParallelMode::Processes, ParallelMode::Split, ParallelMode::GecodeStealing}) {
+      CAPTURE(static_cast<int>(mode));
+      SearchOptions so;
+      so.threads = 2;
+      so.parallel = mode;
+      same_classes(search_with(pb, mo, so));
+    }
   }
 }
 
