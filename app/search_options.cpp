@@ -82,6 +82,9 @@ void add_rule_options(po::options_description& desc, const char* symmetry_defaul
       "boundary: break the boundary's automorphisms (dominance against explored siblings), find each "
       "class of meshes once (with its number of meshes); lex-leader: the same by the earlier lex-leader "
       "rule on the boundary layer (to compare); none: find every mesh")(
+      "full-dominance-test", "with --symmetry boundary: test every image of an explored sibling, not only "
+                             "those through the newest hexahedron (the same nodes in a sequential search; "
+                             "to measure the restriction)")(
       "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
       "no-bipartite", "drop the bipartite rule")(
       "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
@@ -134,6 +137,7 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   if (sym != "boundary" && sym != "lex-leader" && sym != "none")
     return bad("--symmetry is boundary, lex-leader or none, not '" + sym + "'");
   mo->symmetry = sym == "boundary" ? Symmetry::Boundary : sym == "lex-leader" ? Symmetry::LexLeader : Symmetry::None;
+  mo->dominance_through_newest = vm.count("full-dominance-test") == 0;
   mo->gecode_distinct = vm.count("gecode-distinct") > 0;
   for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
                              std::tuple{"homology", "no-homology", &mo->homology}}) {

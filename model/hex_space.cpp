@@ -44,7 +44,8 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
   ModelRules(const Problem& pb, const RuleSet& r, const ModelOptions& opt)
       : pb_(pb), r_(r), forbidden_(opt.forbidden_edges) {
     if (r_.boundary_symmetry) symmetry_ = std::make_unique<const sym::BoundarySymmetry>(pb.boundary());
-    if (r_.sibling_dominance) dominance_ = std::make_unique<const sym::SiblingDominance>(pb.boundary());
+    if (r_.sibling_dominance)
+      dominance_ = std::make_unique<const sym::SiblingDominance>(pb.boundary(), r_.dominance_through_newest);
   }
 
   /// For the brancher: null unless the symmetry is broken by dominance.
@@ -121,7 +122,7 @@ std::vector<std::string> RuleSet::names() const {
   if (homology) r.push_back("z2-homology");
   if (forbidden_edges) r.push_back("forbidden-edges");
   if (boundary_symmetry) r.push_back("boundary-lex-leader");
-  if (sibling_dominance) r.push_back("sibling-dominance");
+  if (sibling_dominance) r.push_back(dominance_through_newest ? "sibling-dominance" : "sibling-dominance-full-test");
   return r;
 }
 
@@ -150,6 +151,7 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   // offered, whose subtrees are then not complete; symmetry/sibling_dominance.hpp).
   r.sibling_dominance = opt.symmetry == Symmetry::Boundary && !r.forbidden_edges &&
                         (opt.precedence == Precedence::Builtin || opt.precedence == Precedence::None);
+  r.dominance_through_newest = opt.dominance_through_newest;
   r.gecode_distinct = opt.gecode_distinct;
   r.label_bound = opt.label_bound;
   const branch::FrontHeuristic* h =

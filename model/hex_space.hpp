@@ -56,6 +56,10 @@ struct ModelOptions {
   /// Off unless asked for (hexcp bound and the examples ask); switched off
   /// with forbidden edges (not invariant) and without value precedence.
   Symmetry symmetry = Symmetry::None;
+  /// With Symmetry::Boundary: test only the images through the newest
+  /// hexahedron (exact when every parent was tested); off: every image
+  /// (--full-dominance-test; symmetry/sibling_dominance.hpp).
+  bool dominance_through_newest = true;
   Precedence precedence = Precedence::Builtin;
   /// Vertex distinctness within a hexahedron with Gecode's distinct()
   /// (IPL_VAL) instead of DistinctVertices: the same pruning, kept to
@@ -90,6 +94,7 @@ struct RuleSet {
   bool forbidden_edges = false;
   bool boundary_symmetry = false;  ///< BoundaryLexLeader posted (the group may still be trivial)
   bool sibling_dominance = false;  ///< SiblingDominance in the brancher
+  bool dominance_through_newest = true;  ///< its test restricted to the newest hexahedron
   /// Whether the boundary's symmetry is broken (by either method).
   bool breaks_symmetry() const { return boundary_symmetry || sibling_dominance; }
   /// "boundary" (dominance), "lex-leader" or "none".

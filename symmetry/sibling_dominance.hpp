@@ -52,10 +52,29 @@
 // Each image is forced by the ones before, so for a given g the test is
 // exact: it finds the image whenever the node holds one.
 //
+// Only images through the newest hexahedron. The brancher tests every node
+// with a complete hexahedron more than its parent: the node P with the
+// first n-1 hexahedra was tested, against the siblings recorded until then,
+// and not pruned. So when node N (n hexahedra) holds the image of a sibling
+// S, the image uses hexahedron n-1: for a sibling recorded at hexahedron
+// n-1 the image has n hexahedra, all of N's; for an older one, an image
+// inside the first n-1 would be one in P too (each image is forced, and
+// the faces of the first n-1 hexahedra are the same in P and N), and P
+// would have been pruned. Hence two cheap necessary conditions, tested
+// first: g maps the boundary corners of an earlier hexahedron onto exactly
+// the newest one's, or the fixed boundary corners of a sibling into them
+// (NewestFilter; boundary labels are mapped by g, interior ones onto
+// interior ones); and a sibling whose prefix images do not use the newest
+// hexahedron must map onto it. Where a parent was not tested (a sub-
+// problem replayed from its path) this can only prune less. In a
+// sequential search the nodes pruned are exactly those the full test
+// prunes (checked: the same node counts on every instance of the suite).
+//
 // State: the siblings are a list shared by the spaces of a path (each node
 // a std::shared_ptr to its parent: a clone copies one pointer); the group is
 // immutable and shared. Cost: per complete hexahedron, O(|G| (H + number of
-// siblings on the path)) table lookups. Plain C++, no Gecode.
+// siblings on the path)) label tests for the filter, and for each g that
+// passes it, table lookups. Plain C++, no Gecode.
 #pragma once
 
 #include <memory>
@@ -80,18 +99,24 @@ using SiblingPath = std::shared_ptr<const ExploredSiblings>;
 class SiblingDominance {
  public:
   /// The automorphism group of `boundary` (vertices 0..nb-1).
-  explicit SiblingDominance(const QuadMesh& boundary);
+  /// through_newest: test only the images through the newest hexahedron
+  /// (off: every image; the same nodes in a sequential search).
+  explicit SiblingDominance(const QuadMesh& boundary, bool through_newest = true);
   /// The order of the group (the identity included).
   int order() const { return static_cast<int>(images_.size()) + 1; }
   /// Whether the complete hexahedra `hexes` (in the order the search built
   /// them, each with v0..v3 on a boundary quad or a face of an earlier one)
   /// contain the image of an explored sibling on `path` (the newest first)
-  /// under an automorphism other than the identity. Thread-safe.
+  /// under an automorphism other than the identity, through the newest
+  /// hexahedron (the node without it is assumed tested; see above).
+  /// Thread-safe.
   bool dominated(const std::vector<Hex>& hexes, const ExploredSiblings* path) const;
 
  private:
   int nb_;
+  bool through_newest_;
   std::vector<std::vector<int>> images_;  ///< of each boundary label, per element but the identity
+  std::vector<std::vector<int>> inverses_;  ///< the same elements' inverses
 };
 
 }  // namespace hexcp::sym

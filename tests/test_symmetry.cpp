@@ -161,6 +161,35 @@ TEST_CASE("symmetry: the same classes for every method, front heuristic, thread 
   }
 }
 
+TEST_CASE("symmetry: dominance tested through the newest hexahedron prunes exactly what the full test prunes") {
+  // Sequentially every parent was tested, so the restriction is exact
+  // (symmetry/sibling_dominance.hpp): the same nodes, not only the same
+  // classes. Spindle H <= 13: a tree of 9,077 nodes without meshes.
+  std::vector<Instance> all(std::begin(instances), std::end(instances));
+  all.push_back({"spindle.mesh", 13, 60, true});
+  for (const Instance& x : all) {
+    for (auto* order : branch::value_orders()) {
+      CAPTURE(x.name);
+      CAPTURE(x.h);
+      CAPTURE(order->name());
+      const Problem pb(boundary(x.name), Limits{x.h, x.v});
+      ModelOptions mo = options(x.manifold, Symmetry::Boundary);
+      mo.value_order = order->name();
+      const Found newest = search(pb, mo);
+      mo.dominance_through_newest = false;
+      const Found full = search(pb, mo);
+      REQUIRE(full.stats.rules.sibling_dominance);
+      CHECK_FALSE(full.stats.rules.dominance_through_newest);
+      CHECK(newest.stats.rules.dominance_through_newest);
+      CHECK(newest.stats.nodes == full.stats.nodes);
+      CHECK(newest.stats.failures == full.stats.failures);
+      CHECK(newest.stats.classes == full.stats.classes);
+      CHECK(newest.stats.solutions == full.stats.solutions);
+      CHECK(newest.meshes == full.meshes);
+    }
+  }
+}
+
 TEST_CASE("symmetry: dominance prunes more than the lex-leader on the spindle") {
   // H <= 13 has no mesh: both trees are explored in full (measured: 29,401
   // nodes with the lex-leader, 9,077 with dominance, 30,976 with neither).
