@@ -2,6 +2,7 @@
 // flips finished from the table of small shellable boundaries (thesis
 // 5.2.2); with a time limit, the smallest found in that time.
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "app/shelling_common.hpp"
 #include "mesh/error.hpp"
 #include "mesh/io.hpp"
+#include "search/cavity_simplify.hpp"
 #include "shelling/mesh_search.hpp"
 #include "shelling/shell_search.hpp"
 
@@ -25,6 +27,7 @@ struct MeshRun {
   bool json = false, quiet = false, overwrite = false;
   std::string weights;
   shell::MeshSearchOptions opt;
+  SimplifyOptions simplify;  ///< time_limit_s 0: no simplification
 };
 
 /// "SC,Q,F" into the three weights of a region's score; false if malformed.
@@ -39,6 +42,31 @@ bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
   o->weight_self_crossings = w[0];
   o->weight_quads = w[1];
   o->weight_flips = w[2];
+  return true;
+}
+
+/// The options' ranges (and the weights parsed); false with a message.
+bool valid_mesh_options(MeshRun* r) {
+  const shell::CompletionOptions& c = r->opt.completion;
+  if (r->opt.time_limit_s < 0 || r->opt.max_hexes < 0 || r->opt.max_flips < 1 ||
+      r->opt.max_flips > 4000 || c.descent_budget < 0 || c.descent_slack < 0 || c.descent_slack > 64) {
+    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000, "
+              << "--descent-budget >= 0, 0 <= --descent-slack <= 64\n";
+    return false;
+  }
+  const double simplify = r->simplify.time_limit_s;
+  const double cavity = r->simplify.cavity_time_s;
+  if (!(simplify >= 0 && simplify <= max_seconds) || !(cavity > 0 && cavity <= max_seconds) ||
+      r->simplify.max_cavity < 2 || r->simplify.max_cavity > 30) {
+    std::cerr << "hexcp mesh: need 0 <= --simplify <= " << max_seconds << ", 0 < --cavity-time <= "
+              << max_seconds << " and 2 <= --cavity-size <= 30\n";
+    return false;
+  }
+  if (!parse_weights(r->weights, &r->opt)) {
+    std::cerr << "hexcp mesh: --weights takes three integers 0..10000, as SC,Q,F (got '" << r->weights
+              << "')\n";
+    return false;
+  }
   return true;
 }
 
@@ -57,6 +85,12 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "hexahedra a descent may use beyond the stored shelling's")(
       "weights", po::value(&r->weights)->default_value("100,1,0"),
       "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip; smallest first")(
+      "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
+      "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
+      "cavity-size", po::value(&r->simplify.max_cavity)->default_value(10),
+      "with --simplify: hexahedra per cavity at most (2..30)")(
+      "cavity-time", po::value(&r->simplify.cavity_time_s)->default_value(2),
+      "with --simplify: seconds of exhaustive search per cavity at most")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
       "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
@@ -67,17 +101,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   if (!parse("mesh", "BOUNDARY [--table FILE] [--time-limit S] [-o DIR] [--json]", args, desc, pos,
              vm, status))
     return false;
-  const shell::CompletionOptions& c = r->opt.completion;
-  if (r->opt.time_limit_s < 0 || r->opt.max_hexes < 0 || r->opt.max_flips < 1 ||
-      r->opt.max_flips > 4000 || c.descent_budget < 0 || c.descent_slack < 0 || c.descent_slack > 64) {
-    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000, "
-              << "--descent-budget >= 0, 0 <= --descent-slack <= 64\n";
-    *status = exit_usage;
-    return false;
-  }
-  if (!parse_weights(r->weights, &r->opt)) {
-    std::cerr << "hexcp mesh: --weights takes three integers 0..10000, as SC,Q,F (got '" << r->weights
-              << "')\n";
+  if (!valid_mesh_options(r)) {
     *status = exit_usage;
     return false;
   }
@@ -87,8 +111,42 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   return true;
 }
 
-void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, std::ostream& human,
-                 const std::string& error, int nb) {
+/// Remeshes cavities of the best mesh (thesis 4.2); each better mesh goes
+/// to on_found (checked, written, reported) as the search's do.
+SimplifyStats simplify_best(const MeshRun& r, const QuadMesh& boundary, const shell::MeshFound& best,
+                            const std::function<void(const shell::MeshFound&)>& on_found) {
+  SimplifyOptions o = r.simplify;
+  o.interrupt = InterruptGuard::flag();
+  const double t0 = best.time_s;
+  int nv = best.num_vertices;
+  SimplifyStats s;
+  simplify_mesh(boundary, best.hexes, &nv, o, &s, [&](const std::vector<Hex>& hexes, int num_vertices) {
+    shell::MeshFound m;
+    m.hexes = hexes;
+    m.num_vertices = num_vertices;
+    m.time_s = t0;
+    on_found(m);
+  });
+  return s;
+}
+
+void report_simplified(const SimplifyStats& s, std::ostream& human, int nb, Json* j) {
+  human << "simplified: " << plural(s.hexes_after, "hexahedron", "hexahedra") << ", "
+        << plural(s.vertices_after - nb, "interior vertex", "interior vertices") << " (from "
+        << s.hexes_before << "; " << s.replaced << " of " << s.spheres << " cavities bounded by a sphere "
+        << "remeshed, " << s.cavities << " selected, " << std::fixed << std::setprecision(1) << s.time_s
+        << " s)\n";
+  human.unsetf(std::ios::floatfield);
+  if (!j) return;
+  j->num("simplified_hexes", s.hexes_after)
+      .num("simplified_interior_vertices", s.vertices_after - nb)
+      .unum("cavities", s.cavities)
+      .unum("cavities_remeshed", s.replaced)
+      .real("simplify_s", s.time_s);
+}
+
+void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const SimplifyStats& simplified,
+                 std::ostream& human, const std::string& error, int nb) {
   const shell::MeshFound* best = st.found.empty() ? nullptr : &st.found.back();
   if (best)
     human << (st.interrupted ? "INTERRUPTED; " : "") << "mesh: "
@@ -104,9 +162,12 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, std::ostrea
         << " table lookups, " << plural(st.hits, "hit", "hits") << " (" << st.direct << " finished directly, "
         << st.buffered << " through a buffer layer), " << st.time_s << " s\n";
   human.unsetf(std::ios::floatfield);
+  const bool simplify = simplified.hexes_before > 0;
+  if (simplify && !r.json) report_simplified(simplified, human, nb, nullptr);
   if (!error.empty()) std::cerr << "hexcp mesh: " << error << "\n";
   if (!r.json) return;
   Json j;
+  if (simplify) report_simplified(simplified, human, nb, &j);
   j.boolean("found", best != nullptr);
   if (best)
     j.num("hexes", static_cast<long long>(best->hexes.size()))
@@ -171,8 +232,11 @@ int cmd_mesh(const std::vector<std::string>& args) {
               << "; next: " << p.self_crossings << " self-crossings, " << p.quads << " quads, "
               << p.flips << " flips\n";
   });
-  report_mesh(r, st, human, error, boundary.num_vertices());
-  if (st.interrupted) return InterruptGuard::status();
+  SimplifyStats simplified;
+  if (!st.found.empty() && !st.interrupted && r.simplify.time_limit_s > 0)
+    simplified = simplify_best(r, boundary, st.found.back(), on_found);
+  report_mesh(r, st, simplified, human, error, boundary.num_vertices());
+  if (st.interrupted || simplified.interrupted) return InterruptGuard::status();
   if (!error.empty()) return 1;
   return st.found.empty() ? 1 : 0;
 }

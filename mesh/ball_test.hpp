@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/quad_mesh.hpp"
 #include "mesh/types.hpp"
 
 namespace hexcp {
@@ -27,5 +28,11 @@ bool regina_available();
 /// reason for NotBall or Unknown.
 BallAnswer regina_is_ball(const std::vector<Hex>& hexes, int num_vertices,
                           std::string* why = nullptr);
+
+/// Whether `hexes` is a valid mesh of `boundary` (check_hex_mesh) and a
+/// mesh of the 3-ball (Regina where this build has it, else a shelling
+/// order of its hexahedra); if not, *why says why.
+bool valid_ball_mesh(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
+                     std::string* why);
 
 }  // namespace hexcp

@@ -2,6 +2,7 @@
 #include "mesh/problem.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "mesh/error.hpp"
 
@@ -67,6 +68,15 @@ void Problem::set_universe(bool tight_labels) {
     slots_ = std::min(slots_, pair_bound_);
   }
   w_ = bits::words_for(n_);
+}
+
+void Problem::relate_outside(const std::vector<std::array<int, 3>>& pairs) {
+  for (const auto& [u, w, kind] : pairs) {
+    if (u < 0 || w < 0 || u >= nb_ || w >= nb_ || u == w || kind < 0 || kind > 2)
+      throw std::invalid_argument("relate_outside: not a pair of boundary labels and a kind 0..2");
+    if (kind != 1) bits::set_pair(bedge_.data(), w_, u, w);
+    if (kind != 0) bits::set_pair(bdiag_.data(), w_, u, w);
+  }
 }
 
 void Problem::set_boundary_rows() {

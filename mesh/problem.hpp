@@ -7,6 +7,7 @@
 // shared read-only by every space of a search, across threads.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,14 @@ class Problem {
   /// Boundary edges and boundary quad diagonals, rows of words() words.
   const bits::Word* boundary_edges() const { return bedge_.data(); }
   const bits::Word* boundary_diagonals() const { return bdiag_.data(); }
+
+  /// Pairs of boundary labels that hexahedra outside the boundary relate
+  /// (the rest of a mesh around a cavity: search/cavity_simplify.hpp), as
+  /// (u, w, kind) with kind 0 an edge, 1 a quad diagonal, 2 an interior
+  /// diagonal: set in the rows above like the boundary's own (an interior
+  /// diagonal in both), so the model's rules keep new hexahedra compatible
+  /// with them (thesis 4.2.2). Call before any search.
+  void relate_outside(const std::vector<std::array<int, 3>>& pairs);
 
   /// Reasons why no valid mesh can exist that are visible on the boundary
   /// alone (two quads with the same diagonal, a diagonal that is also an

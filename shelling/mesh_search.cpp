@@ -1,6 +1,7 @@
 // hexcp — shelling: finding one mesh with the table, best-first.
 #include "shelling/mesh_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <queue>
 #include <unordered_map>
@@ -65,6 +66,16 @@ class BestFirst {
   std::vector<std::uint8_t> code_;
   std::vector<int> canon_, path_;
   std::vector<Flip> flips_;
+
+  /// Whether a mesh through this region can have fewer hexahedra than the
+  /// best: each hexahedron still to come (a flip, a stored one, or one of a
+  /// buffer layer) takes at most 4 quads off the region net, the last one
+  /// 6, so a region of q quads needs at least ceil((q - 2) / 4) more; a
+  /// buffered completion after more flips needs more (docs/shelling.md).
+  bool can_improve(const Node& n) const {
+    const int still = std::max(1, (n.quads - 2 + 3) / 4);
+    return best_ <= 0 || n.depth + still < best_;
+  }
 
   /// The priority of a region: smaller first; fewer flips among equals.
   std::uint64_t score(const Node& n) const {
@@ -150,6 +161,7 @@ class BestFirst {
     const Node n{parent, static_cast<std::uint16_t>(flip), static_cast<std::uint16_t>(state.depth()),
                  static_cast<std::uint16_t>(count_chords(g).self_crossings),
                  static_cast<std::uint16_t>(g.num_quads())};
+    if (!can_improve(n)) return;
     nodes_.push_back(n);
     ++stats_.nodes;
     queue_.push({score(n), static_cast<std::int32_t>(nodes_.size() - 1)});
@@ -159,7 +171,7 @@ class BestFirst {
   /// region one more compatible flip reaches.
   void expand(std::int32_t id) {
     const Node node = nodes_[id];
-    if (node.depth >= opt_.max_flips || (best_ > 0 && node.depth + 2 >= best_)) return;
+    if (node.depth >= opt_.max_flips || !can_improve(node)) return;
     ++stats_.expanded;
     path_.clear();
     for (std::int32_t x = id; nodes_[x].parent >= 0; x = nodes_[x].parent) path_.push_back(nodes_[x].flip);

@@ -18,9 +18,10 @@
 // it differ), which can only lose meshes, never make one invalid. At every region kept: closed if it
 // is a cube, looked up in the table. Every mesh returned is a valid mesh of
 // the 3-ball: flips keep shellings, and a completion is one. With a time
-// limit the search keeps the smallest mesh found until then (regions whose
-// flips alone reach that size are dropped); without one it stops at the
-// first. Memory: about 70 bytes per region kept, at most `max_nodes`.
+// limit the search keeps the smallest mesh found until then (a region of q
+// quads reached by k flips is dropped when k + ceil((q - 2) / 4) reaches
+// that size: each hexahedron still to come takes at most 4 quads off the
+// region net, the last one 6); without one it stops at the first. Memory: about 70 bytes per region kept, at most `max_nodes`.
 #pragma once
 
 #include <atomic>
