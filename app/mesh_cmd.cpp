@@ -1,6 +1,7 @@
 // hexcp — the command: mesh. One hexahedral mesh of a sphere, by quad
 // flips finished from the table of small shellable boundaries (thesis
 // 5.2.2); with a time limit, the smallest found in that time.
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
@@ -113,19 +114,26 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
 
 /// Remeshes cavities of the best mesh (thesis 4.2); each better mesh goes
 /// to on_found (checked, written, reported) as the search's do.
+/// (The times reported count from the start of the search, which took t0.)
 SimplifyStats simplify_best(const MeshRun& r, const QuadMesh& boundary, const shell::MeshFound& best,
-                            const std::function<void(const shell::MeshFound&)>& on_found) {
+                            double t0, const std::function<void(const shell::MeshFound&)>& on_found) {
   SimplifyOptions o = r.simplify;
   o.interrupt = InterruptGuard::flag();
-  const double t0 = best.time_s;
+  o.progress_every_s = r.quiet ? 0 : 5;
+  const auto start = std::chrono::steady_clock::now();
   int nv = best.num_vertices;
   SimplifyStats s;
-  simplify_mesh(boundary, best.hexes, &nv, o, &s, [&](const std::vector<Hex>& hexes, int num_vertices) {
+  auto better = [&](const std::vector<Hex>& hexes, int num_vertices) {
     shell::MeshFound m;
     m.hexes = hexes;
     m.num_vertices = num_vertices;
-    m.time_s = t0;
+    m.time_s = t0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     on_found(m);
+  };
+  simplify_mesh(boundary, best.hexes, &nv, o, &s, better, [&](const SimplifyStats& p) {
+    std::cerr << "  " << std::fixed << std::setprecision(0) << t0 + p.time_s << " s: simplifying, "
+              << plural(p.hexes_after, "hexahedron", "hexahedra") << ", " << p.replaced << " of " << p.spheres
+              << " cavities remeshed\n";
   });
   return s;
 }
@@ -234,7 +242,7 @@ int cmd_mesh(const std::vector<std::string>& args) {
   });
   SimplifyStats simplified;
   if (!st.found.empty() && !st.interrupted && r.simplify.time_limit_s > 0)
-    simplified = simplify_best(r, boundary, st.found.back(), on_found);
+    simplified = simplify_best(r, boundary, st.found.back(), st.time_s, on_found);
   report_mesh(r, st, simplified, human, error, boundary.num_vertices());
   if (st.interrupted || simplified.interrupted) return InterruptGuard::status();
   if (!error.empty()) return 1;

@@ -136,10 +136,6 @@ std::vector<std::array<int, 3>> outside_pairs(const std::vector<Hex>& outside, c
   return pairs;
 }
 
-}  // namespace
-
-namespace {
-
 /// The mesh with the cavity remeshed by fewer hexahedra: the first mesh of
 /// its surface the exhaustive search finds that leaves a valid ball mesh;
 /// empty if none within the cavity's time.
@@ -182,7 +178,7 @@ std::vector<Hex> remeshed(const QuadMesh& boundary, const std::vector<Hex>& hexe
 
 std::vector<Hex> simplify_mesh(const QuadMesh& boundary, std::vector<Hex> hexes, int* num_vertices,
                                const SimplifyOptions& opt, SimplifyStats* stats,
-                               const SimplifyCallback& on_better) {
+                               const SimplifyCallback& on_better, const SimplifyProgress& on_progress) {
   SimplifyStats st;
   st.hexes_before = static_cast<int>(hexes.size());
   const Clock::time_point start = Clock::now();
@@ -190,7 +186,18 @@ std::vector<Hex> simplify_mesh(const QuadMesh& boundary, std::vector<Hex> hexes,
   std::mt19937_64 rng(opt.seed);
   FaceHexes faces = face_hexes(hexes);
   int size = std::max(2, opt.min_cavity);
-  while (static_cast<int>(hexes.size()) > std::max(1, opt.stop_at) && seconds() < opt.time_limit_s && !(opt.interrupt && opt.interrupt->load())) {
+  auto go_on = [&] {
+    return static_cast<int>(hexes.size()) > std::max(1, opt.stop_at) && seconds() < opt.time_limit_s &&
+           !(opt.interrupt && opt.interrupt->load());
+  };
+  double last_progress = 0;
+  while (go_on()) {
+    if (on_progress && opt.progress_every_s > 0 && seconds() - last_progress >= opt.progress_every_s) {
+      last_progress = seconds();
+      st.hexes_after = static_cast<int>(hexes.size());
+      st.time_s = last_progress;
+      on_progress(st);
+    }
     const std::vector<int> cavity = select_cavity(hexes, faces, size, rng);
     size = size >= opt.max_cavity ? std::max(2, opt.min_cavity) : size + 1;
     ++st.cavities;

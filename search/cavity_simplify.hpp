@@ -37,6 +37,7 @@ struct SimplifyOptions {
   int stop_at = 1;                      ///< stop once the mesh has this many hexahedra or fewer
   std::uint64_t seed = 1;
   const std::atomic<bool>* interrupt = nullptr;
+  double progress_every_s = 0;          ///< 0: no progress calls
 };
 
 struct SimplifyStats {
@@ -51,6 +52,8 @@ struct SimplifyStats {
 
 /// Called after each replacement with the mesh so far.
 using SimplifyCallback = std::function<void(const std::vector<Hex>& hexes, int num_vertices)>;
+/// Called every opt.progress_every_s seconds with the statistics so far.
+using SimplifyProgress = std::function<void(const SimplifyStats&)>;
 
 /// Simplifies a valid ball mesh `hexes` of `boundary` (labels
 /// 0..num_vertices-1, the boundary's first); the result is valid, a ball,
@@ -58,6 +61,7 @@ using SimplifyCallback = std::function<void(const std::vector<Hex>& hexes, int n
 /// kept).
 std::vector<Hex> simplify_mesh(const QuadMesh& boundary, std::vector<Hex> hexes, int* num_vertices,
                                const SimplifyOptions& opt, SimplifyStats* stats = nullptr,
-                               const SimplifyCallback& on_better = {});
+                               const SimplifyCallback& on_better = {},
+                               const SimplifyProgress& on_progress = {});
 
 }  // namespace hexcp
