@@ -4,10 +4,8 @@
 #include <exception>
 
 #include "mesh/ball_test.hpp"
-#include "mesh/hex_mesh.hpp"
 #include "mesh/io.hpp"
 #include "mesh/placement.hpp"
-#include "mesh/topology.hpp"
 
 namespace hexcp::app {
 

@@ -21,7 +21,8 @@
 // limit the search keeps the smallest mesh found until then (a region of q
 // quads reached by k flips is dropped when k + ceil((q - 2) / 4) reaches
 // that size: each hexahedron still to come takes at most 4 quads off the
-// region net, the last one 6); without one it stops at the first. Memory: about 70 bytes per region kept, at most `max_nodes`.
+// region net, the last one 6); without one it stops at the first. Memory:
+// about 70 bytes per region kept, at most `max_nodes`.
 #pragma once
 
 #include <atomic>

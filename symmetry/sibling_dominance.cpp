@@ -76,10 +76,8 @@ class Matcher {
   /// contradiction (the renaming may be partly extended: undo_to).
   bool map(const Hex& h, int* image_index, int* face_index) {
     int face[4];
-    for (int i = 0; i < 4; ++i) {
-      if (h[i] < 0 || h[i] >= static_cast<int>(sigma_.size()) || sigma_[h[i]] < 0) return false;
-      face[i] = sigma_[h[i]];
-    }
+    for (int i = 0; i < 4; ++i)
+      if ((face[i] = image(h[i])) < 0) return false;
     const int tf = untaken_on(face);
     if (tf < 0) return false;
     const int t = tf >> 3, f = tf & 7;
@@ -120,10 +118,8 @@ class Matcher {
   /// Whether the image of h's glued quad v0..v3 (all mapped) lies on the
   /// newest hexahedron.
   bool glued_image_on_newest(const Hex& h) const {
-    for (int i = 0; i < 4; ++i) {
-      if (h[i] < 0 || h[i] >= static_cast<int>(sigma_.size()) || sigma_[h[i]] < 0) return false;
-      if (!in_newest_[sigma_[h[i]]]) return false;
-    }
+    for (int i = 0; i < 4; ++i)
+      if (image(h[i]) < 0 || !in_newest_[image(h[i])]) return false;
     return true;
   }
   void take(int t) { taken_[t] = 1; }
@@ -147,6 +143,8 @@ class Matcher {
   std::vector<int> sigma_, inverse_, trail_;
   std::vector<char> taken_, in_newest_;
 
+  /// The label u is renamed to, or -1 (u free or not renamed yet).
+  int image(int u) const { return u < 0 || u >= static_cast<int>(sigma_.size()) ? -1 : sigma_[u]; }
   /// The position k on face f of img (kFaces[f][k]) of label v, or -1.
   static int corner_on_face(const Hex& img, int f, int v) {
     for (int k = 0; k < 4; ++k)
@@ -218,7 +216,9 @@ class NewestFilter {
   bool candidate(const Preimage& p, int j, int hex) const {
     return !on_ || hex > p.first_exact || (subset_[j] & ~p.pre) == 0;
   }
-  /// Whether some sibling of `siblings` (the root first) is a candidate.
+  /// Whether some sibling of `siblings` (the root first) is a candidate:
+  /// candidate() for each, with its first two cases at once (the last
+  /// sibling has the largest hexahedron).
   bool any(const Preimage& p, const std::vector<const ExploredSiblings*>& siblings) const {
     if (!on_ || siblings.back()->hex > p.first_exact) return true;
     for (std::uint64_t e : subset_)
@@ -292,7 +292,7 @@ bool SiblingDominance::dominated(const std::vector<Hex>& hexes, const ExploredSi
         newest_taken = newest_taken || t == newest;
       }
       if (matched < s.hex) break;  // g fails on the path's own hexahedra
-      if (m.sibling_maps(s, newest_taken || !through_newest_ ? -1 : newest)) return true;
+      if (m.sibling_maps(s, newest_taken ? -1 : newest)) return true;
     }
   }
   return false;
