@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds hexcp and runs the whole test suite twice:
 #   1. Release build in build/, ctest;
-#   2. AddressSanitizer + UndefinedBehaviorSanitizer build (RelWithDebInfo)
-#      in build-asan/, without MPI, ctest.
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer build (RelWithDebInfo,
+#      -O1 -g1) in build-asan/, without MPI, ctest.
 #
 #   scripts/run-tests.sh            both
 #   scripts/run-tests.sh release    the Release build only
@@ -50,7 +50,11 @@ fi
 
 if [[ "$what" != release ]]; then
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests ($asan_build)"
-  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line): measured on this
+  # machine, the build takes 9.4 min instead of 13.1 with -O2 -g and the tests 6.1 min instead
+  # of 4.9 (docs/benchmarks.md): about 2.5 minutes less in all.
+  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
   cmake --build "$asan_build" -j "$jobs"
   # Leak checking is on: Gecode frees what hexcp's spaces allocate, and the
   # suite passes with it. Any UB report aborts (the build also sets

@@ -122,12 +122,23 @@ TEST_CASE("symmetry: the same classes for every method, front heuristic, thread 
       CAPTURE(static_cast<int>(p));
       ModelOptions q = mo;
       q.precedence = p;
-      const Found f = search(pb, q);
       // The lex-leader needs a precedence; dominance is unsound with a
       // precedence propagator (see resolve_rules), so it is switched off.
       const bool on = method == Symmetry::LexLeader ? p != Precedence::None : p != Precedence::Propagator;
+      if (!on && p == Precedence::None) {
+        // Neither symmetry nor precedence: every labelling of every mesh
+        // (2 million nodes here), so a smaller level: 4 meshes, 50 labellings.
+        const Problem small(boundary("block_3x1x1.mesh"), Limits{12, 4});
+        const Found f = search(small, q);
+        CHECK(!f.stats.rules.breaks_symmetry());
+        CHECK(f.stats.solutions == 50);
+        CHECK(classes_of(f, group, small.nb()) ==
+              classes_of(search(small, options(false, Symmetry::None)), group, small.nb()));
+        continue;
+      }
+      const Found f = search(pb, q);
       CHECK(f.stats.rules.breaks_symmetry() == on);
-      if (on || p != Precedence::None) CHECK(f.stats.solutions == 100);  // else: every labelling
+      CHECK(f.stats.solutions == 100);
       CHECK(classes_of(f, group, pb.nb()) == want);
     }
     // Fresh labels come last in increasing order and first in decreasing:

@@ -89,10 +89,10 @@ json "$out" 'assert d["found"], d' "mesh --weights 100,2,1"
 "$hexcp" check "$data/pyramid.mesh" "$tmp/mesh-w/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the weighted mesh"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the spindle's mesh"
 # with cavities remeshed afterwards (thesis 4.2): never larger, still a valid ball
-out="$("$hexcp" mesh "$data/pyramid.mesh" --table "$tmp/t6.bin" --simplify 3 -o "$tmp/mesh-s" --json 2>/dev/null)" ||
-  fail "mesh --simplify exited $?"
+out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --simplify 1 --cavity-time 0.5 -o "$tmp/mesh-s" \
+  --json 2>/dev/null)" || fail "mesh --simplify exited $?"
 json "$out" 'assert d["found"] and d["simplified_hexes"] <= d["hexes"] and d["cavities"] > 0, d' "mesh --simplify"
-"$hexcp" check "$data/pyramid.mesh" "$tmp/mesh-s/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the simplified mesh"
+"$hexcp" check "$data/spindle.mesh" "$tmp/mesh-s/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the simplified mesh"
 for bad in "--simplify -1" "--cavity-size 1" "--cavity-size 31" "--cavity-time 0"; do
   rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" $bad 2>&1)" || rc=$?
   [[ $rc -eq 2 ]] && grep -qF -- "${bad%% *}" <<<"$out" || fail "mesh $bad: exit $rc: $out"
