@@ -11,7 +11,8 @@
 
 namespace hexcp::app {
 
-/// (valid_ball_mesh: mesh/ball_test.hpp.)
+// valid_ball_mesh, which the commands call too: mesh/ball_test.hpp.
+
 /// Writes the mesh (boundary points, interior vertices placed) to path
 /// atomically, if valid_ball_mesh; false with *why otherwise.
 bool write_checked_mesh(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,

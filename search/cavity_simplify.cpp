@@ -2,7 +2,6 @@
 #include "search/cavity_simplify.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "mesh/ball_test.hpp"
 #include "mesh/error.hpp"
 #include "mesh/hex_mesh.hpp"
+#include "mesh/hex_pattern.hpp"
 #include "mesh/problem.hpp"
 #include "search/driver.hpp"
 
@@ -120,9 +120,8 @@ std::vector<Hex> compacted(std::vector<Hex> hexes, int nb, int* num_vertices) {
 
 /// The pairs of surface vertices (local labels) that an outside hexahedron
 /// relates, as (u, w, kind): 0 an edge, 1 a face diagonal, 2 an interior
-/// diagonal (VTK corners as cube coordinates: 1, 2 or 3 differ).
+/// diagonal (cube::kind less one).
 std::vector<std::array<int, 3>> outside_pairs(const std::vector<Hex>& outside, const CavitySurface& s) {
-  static constexpr int xyz[8] = {0, 1, 3, 2, 4, 5, 7, 6};
   std::unordered_map<int, int> local;
   for (int i = 0; i < static_cast<int>(s.global.size()); ++i) local[s.global[i]] = i;
   std::vector<std::array<int, 3>> pairs;
@@ -131,7 +130,7 @@ std::vector<std::array<int, 3>> outside_pairs(const std::vector<Hex>& outside, c
       for (int j = i + 1; j < 8; ++j) {
         const auto a = local.find(h[i]), b = local.find(h[j]);
         if (a != local.end() && b != local.end())
-          pairs.push_back({a->second, b->second, std::popcount(static_cast<unsigned>(xyz[i] ^ xyz[j])) - 1});
+          pairs.push_back({a->second, b->second, static_cast<int>(cube::kind[i][j]) - 1});
       }
   return pairs;
 }
