@@ -84,7 +84,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "regions a descent may visit when a stored shelling does not fit")(
       "descent-slack", po::value(&r->opt.completion.descent_slack)->default_value(2),
       "hexahedra a descent may use beyond the stored shelling's")(
-      "weights", po::value(&r->weights)->default_value("100,1,0"),
+      "weights", po::value(&r->weights)->default_value("0,1,0"),
       "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip; smallest first")(
       "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
@@ -234,11 +234,12 @@ int cmd_mesh(const std::vector<std::string>& args) {
   InterruptGuard guard;
   r.opt.interrupt = InterruptGuard::flag();
   r.opt.progress_every_s = r.quiet ? 0 : 5;
-  const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [](const shell::MeshProgress& p) {
+  const bool crossings = r.opt.weight_self_crossings != 0;  // counted only then
+  const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [crossings](const shell::MeshProgress& p) {
     std::cerr << "  " << std::fixed << std::setprecision(0) << p.time_s << " s: " << p.expanded
-              << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes
-              << "; next: " << p.self_crossings << " self-crossings, " << p.quads << " quads, "
-              << p.flips << " flips\n";
+              << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes << "; next: ";
+    if (crossings) std::cerr << p.self_crossings << " self-crossings, ";
+    std::cerr << p.quads << " quads, " << p.flips << " flips\n";
   });
   SimplifyStats simplified;
   if (!st.found.empty() && !st.interrupted && r.simplify.time_limit_s > 0)

@@ -159,7 +159,7 @@ class BestFirst {
     if (g.num_vertices() <= sym::Canonizer::max_vertices && !seen_or_finish(state)) return;
     if (nodes_.size() >= opt_.max_nodes) return;
     const Node n{parent, static_cast<std::uint16_t>(flip), static_cast<std::uint16_t>(state.depth()),
-                 static_cast<std::uint16_t>(count_chords(g).self_crossings),
+                 static_cast<std::uint16_t>(opt_.weight_self_crossings ? count_chords(g).self_crossings : 0),
                  static_cast<std::uint16_t>(g.num_quads())};
     if (!can_improve(n)) return;
     nodes_.push_back(n);

@@ -5,13 +5,15 @@
 //
 // Best-first rather than depth-first: the partial meshes met are kept as
 // (parent, flip) and the next one expanded is the one whose region has the
-// smallest score: 100 per self-crossing quad (shelling/chords.hpp), 1 per
-// quad, 0 per flip by default, the fewest flips first among equals. The
-// table's boundaries have almost no self-crossings, so this walks towards
-// them; the quads count because the table holds small boundaries and a
-// buffer layer costs one hexahedron per quad. (Measured on the spindle and
-// the pyramid: weighing the flips too finds the first mesh 10-100 times
-// later; docs/shelling.md; `hexcp mesh --weights` sets them.) A region met
+// smallest score: by default its number of quads, the fewest flips first
+// among equals. The table holds small boundaries, and a buffered completion
+// costs flips + quads + table hexahedra, so the regions with the fewest quads
+// are both the likeliest hits and the cheapest ones. (Measured with the
+// n <= 10 table, 60 s each: 40 hexahedra for the spindle after 0.4 s and 36
+// for the pyramid after 0.25 s, against 46 and 46 with the earlier default
+// that put 100 per self-crossing quad (shelling/chords.hpp) before the quads;
+// docs/benchmarks.md. `hexcp mesh --weights SC,Q,F` sets the weights per
+// self-crossing quad, per quad and per flip.) A region met
 // before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around
@@ -42,8 +44,9 @@ struct MeshSearchOptions {
   int max_hexes = 0;                  ///< keep only meshes with fewer (0: no bound)
   std::uint64_t max_nodes = 30000000; ///< regions kept at most
   /// The score of a region: these weights times its self-crossing quads,
-  /// its quads and its flips.
-  int weight_self_crossings = 100, weight_quads = 1, weight_flips = 0;
+  /// its quads and its flips (the self-crossings are counted only when
+  /// their weight is not 0).
+  int weight_self_crossings = 0, weight_quads = 1, weight_flips = 0;
   CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
@@ -69,7 +72,7 @@ struct MeshSearchStats {
 
 struct MeshProgress {
   std::uint64_t expanded = 0, nodes = 0, hits = 0;
-  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last
+  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last (self_crossings: 0 unless weighted)
   int best_hexes = -1;
   double time_s = 0;
 };

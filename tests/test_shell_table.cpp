@@ -190,7 +190,12 @@ TEST_CASE("mesh search: the spindle and the pyramid with a small table give vali
     CHECK(m.search_hexes + m.buffer_hexes + m.table_hexes == static_cast<int>(m.hexes.size()));
     if (regina_available()) CHECK(regina_is_ball(m.hexes, m.num_vertices) == BallAnswer::Ball);
     else CHECK(ball_by_shelling(m.hexes));
-    MESSAGE(name << ": " << m.hexes.size() << " hexahedra (" << m.search_hexes << " + "
+    // The default score (fewest quads first) reaches the thesis's figure of
+    // 44 for the spindle (and 36 for the pyramid) with the n <= 7 table
+    // already (docs/benchmarks.md); the n <= 6 table of the sanitizer build
+    // gives 50 and 54.
+    if (!sanitized && std::string(name) != "block_2x2x2.mesh") CHECK(m.hexes.size() <= 44);
+    MESSAGE(std::string(name) << ": " << m.hexes.size() << " hexahedra (" << m.search_hexes << " + "
                  << m.buffer_hexes << " + " << m.table_hexes << ") after " << st.expanded
                  << " expansions");
   }
