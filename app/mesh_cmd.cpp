@@ -224,8 +224,8 @@ int cmd_mesh(const std::vector<std::string>& args) {
       return;
     }
     if (!r.out_dir.empty() &&
-        !write_checked_mesh(boundary, m.hexes, m.num_vertices,
-                            (std::filesystem::path(r.out_dir) / "mesh.mesh").string(), &why))
+        !write_mesh_checked_before(boundary, m.hexes, m.num_vertices,
+                                   (std::filesystem::path(r.out_dir) / "mesh.mesh").string(), &why))
       error = why;
     if (!r.quiet && !r.json)
       std::cerr << "  " << std::fixed << std::setprecision(2) << m.time_s << " s: a mesh of "

@@ -11,7 +11,12 @@ namespace hexcp::app {
 
 bool write_checked_mesh(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
                         const std::string& path, std::string* why) {
-  if (!valid_ball_mesh(boundary, hexes, num_vertices, why)) return false;
+  return valid_ball_mesh(boundary, hexes, num_vertices, why) &&
+         write_mesh_checked_before(boundary, hexes, num_vertices, path, why);
+}
+
+bool write_mesh_checked_before(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
+                               const std::string& path, std::string* why) {
   try {
     write_mesh(path, solution_mesh(boundary.points(), boundary.quads(), hexes, num_vertices));
   } catch (const std::exception& e) {

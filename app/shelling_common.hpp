@@ -18,4 +18,9 @@ namespace hexcp::app {
 bool write_checked_mesh(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
                         const std::string& path, std::string* why);
 
+/// The same write, for a mesh the caller has just checked with
+/// valid_ball_mesh (the check runs Regina: not twice per mesh).
+bool write_mesh_checked_before(const QuadMesh& boundary, const std::vector<Hex>& hexes, int num_vertices,
+                               const std::string& path, std::string* why);
+
 }  // namespace hexcp::app
