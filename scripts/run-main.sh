@@ -28,6 +28,15 @@ main_job() {
   echo "== the example lower bounds (examples/pyramid_lower_bound.cpp, spindle_lower_bound.cpp)"
   run "$build/pyramid_lower_bound"
   run "$build/spindle_lower_bound"
+
+  echo "== and meshes of both, by quad flips and the table of small shellable boundaries (thesis Chapter 5)"
+  local out="$build/main-job"
+  mkdir -p "$out"
+  run "$hexcp" table build --max-hexes 7 -o "$out/table7.bin"
+  for b in spindle pyramid; do
+    run "$hexcp" mesh "$data/$b.mesh" --table "$out/table7.bin" -o "$out/$b" --overwrite
+    run "$hexcp" check "$data/$b.mesh" "$out/$b/mesh.mesh" --topology
+  done
 }
 # ------------------------------------------------------------------------
 
