@@ -82,10 +82,13 @@ rc=0; out="$("$hexcp" table info "$data/cube.mesh" 2>&1)" || rc=$?
 # mesh: the spindle with the small table; the mesh written passes check and is a ball
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --json 2>/dev/null)" || fail "mesh exited $?"
 json "$out" 'assert d["found"] and d["hexes"] == d["search_hexes"] + d["buffer_hexes"] + d["table_hexes"], d' "mesh --json"
+default_hexes="$(tail -n 1 <<<"$out" | python3 -c 'import json, sys; print(json.loads(sys.stdin.read())["hexes"])')"
 # other weights of the score (the earlier default, self-crossings first): still a valid mesh
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --weights 100,1,0 -o "$tmp/mesh-w" --json 2>/dev/null)" ||
   fail "mesh --weights exited $?"
 json "$out" 'assert d["found"], d' "mesh --weights 100,1,0"
+# (the weights are used: with this table the two scores reach different meshes, 62 and 50 hexahedra)
+json "$out" "assert d['hexes'] != $default_hexes, d" "mesh --weights 100,1,0 against the default"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh-w/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the weighted mesh"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the spindle's mesh"
 # with cavities remeshed afterwards (thesis 4.2): never larger, still a valid ball
