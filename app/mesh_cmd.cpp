@@ -1,6 +1,7 @@
 // hexcp — the command: mesh. One hexahedral mesh of a sphere, by quad
 // flips finished from the table of small shellable boundaries (thesis
 // 5.2.2); with a time limit, the smallest found in that time.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -31,18 +32,30 @@ struct MeshRun {
   SimplifyOptions simplify;  ///< time_limit_s 0: no simplification
 };
 
-/// "SC,Q,F" into the three weights of a region's score; false if malformed.
-bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
-  int w[3];
+/// "SC,Q,F" into one region score; false if malformed.
+bool parse_score(const std::string& text, shell::RegionScore* w) {
+  int v[3];
   char c1 = 0, c2 = 0;
   std::istringstream in(text);
-  if (!(in >> w[0] >> c1 >> w[1] >> c2 >> w[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof())
+  if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof())
     return false;
-  for (int x : w)
+  for (int x : v)
     if (x < 0 || x > 10000) return false;
-  o->weight_self_crossings = w[0];
-  o->weight_quads = w[1];
-  o->weight_flips = w[2];
+  *w = {v[0], v[1], v[2]};
+  return true;
+}
+
+/// "SC,Q,F[/SC,Q,F...]" into the search's scores (at most 8); false if malformed.
+bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
+  std::vector<shell::RegionScore> scores;
+  std::istringstream in(text);
+  for (std::string one; std::getline(in, one, '/');) {
+    shell::RegionScore w;
+    if (!parse_score(one, &w)) return false;
+    scores.push_back(w);
+  }
+  if (scores.empty() || scores.size() > 8 || text.back() == '/') return false;
+  o->scores = scores;
   return true;
 }
 
@@ -64,8 +77,8 @@ bool valid_mesh_options(MeshRun* r) {
     return false;
   }
   if (!parse_weights(r->weights, &r->opt)) {
-    std::cerr << "hexcp mesh: --weights takes three integers 0..10000, as SC,Q,F (got '" << r->weights
-              << "')\n";
+    std::cerr << "hexcp mesh: --weights takes one to 8 scores SC,Q,F of integers 0..10000, joined by '/' (got '"
+              << r->weights << "')\n";
     return false;
   }
   return true;
@@ -85,7 +98,8 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "descent-slack", po::value(&r->opt.completion.descent_slack)->default_value(2),
       "hexahedra a descent may use beyond the stored shelling's")(
       "weights", po::value(&r->weights)->default_value("0,1,0"),
-      "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip; smallest first")(
+      "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip, smallest "
+      "first; several scores joined by '/' keep one queue each and share the time")(
       "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
       "cavity-size", po::value(&r->simplify.max_cavity)->default_value(10),
@@ -234,7 +248,8 @@ int cmd_mesh(const std::vector<std::string>& args) {
   InterruptGuard guard;
   r.opt.interrupt = InterruptGuard::flag();
   r.opt.progress_every_s = r.quiet ? 0 : 5;
-  const bool crossings = r.opt.weight_self_crossings != 0;  // counted only then
+  const bool crossings = std::any_of(r.opt.scores.begin(), r.opt.scores.end(),
+                                     [](const shell::RegionScore& w) { return w.self_crossings != 0; });
   const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [crossings](const shell::MeshProgress& p) {
     std::cerr << "  " << std::fixed << std::setprecision(0) << p.time_s << " s: " << p.expanded
               << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes << "; next: ";

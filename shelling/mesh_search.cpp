@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <queue>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "shelling/chords.hpp"
@@ -38,12 +39,27 @@ class BestFirst {
   MeshSearchStats run() {
     ShellState root(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
     keep(root, -1, 0);
-    while (!queue_.empty() && !should_stop()) {
-      const std::int32_t id = queue_.top().second;
-      queue_.pop();
+    // One queue per score; the next region comes from the queue that has
+    // used the least time so far (an expansion that meets table hits costs
+    // far more than one that does not), skipping regions another queue
+    // expanded already. With one score, the plain best-first order.
+    std::vector<double> used(queues_.size(), 0.0);
+    while (!should_stop()) {
+      int turn = -1;
+      for (std::size_t i = 0; i < queues_.size(); ++i) {
+        Queue& q = queues_[i];
+        while (!q.empty() && expanded_[q.top().second]) q.pop();
+        if (!q.empty() && (turn < 0 || used[i] < used[turn])) turn = static_cast<int>(i);
+      }
+      if (turn < 0) break;
+      const std::int32_t id = queues_[turn].top().second;
+      queues_[turn].pop();
+      expanded_[id] = true;
+      const Clock::time_point t0 = queues_.size() > 1 ? Clock::now() : Clock::time_point{};
       expand(id);
+      if (queues_.size() > 1) used[turn] += std::chrono::duration<double>(Clock::now() - t0).count();
     }
-    stats_.exhausted = queue_.empty() && !stopped_;
+    stats_.exhausted = all_empty() && !stopped_;
     stats_.time_s = seconds();
     return stats_;
   }
@@ -58,9 +74,12 @@ class BestFirst {
   bool stopped_ = false;
   MeshSearchStats stats_;
   std::vector<Node> nodes_;
-  std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
-                      std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>
-      queue_;
+  std::vector<bool> expanded_;  ///< per region kept
+  using Queue = std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
+                                    std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>;
+  std::vector<Queue> queues_ = std::vector<Queue>(opt_.scores.size());  ///< one per score
+  const bool crossings_ = std::any_of(opt_.scores.begin(), opt_.scores.end(),
+                                      [](const RegionScore& w) { return w.self_crossings != 0; });
   std::unordered_map<std::uint64_t, std::uint16_t> seen_;  ///< region -> fewest flips it was met at
   sym::Canonizer canonizer_;
   std::vector<std::uint8_t> code_;
@@ -77,12 +96,17 @@ class BestFirst {
     return best_ <= 0 || n.depth + still < best_;
   }
 
-  /// The priority of a region: smaller first; fewer flips among equals.
-  std::uint64_t score(const Node& n) const {
-    const std::uint64_t s = static_cast<std::uint64_t>(opt_.weight_self_crossings) * n.self_crossings +
-                            static_cast<std::uint64_t>(opt_.weight_quads) * n.quads +
-                            static_cast<std::uint64_t>(opt_.weight_flips) * n.depth;
+  /// The priority of a region under score w: smaller first; fewer flips
+  /// among equals.
+  static std::uint64_t score(const Node& n, const RegionScore& w) {
+    const std::uint64_t s = static_cast<std::uint64_t>(w.self_crossings) * n.self_crossings +
+                            static_cast<std::uint64_t>(w.quads) * n.quads +
+                            static_cast<std::uint64_t>(w.flips) * n.depth;
     return s << 16 | n.depth;
+  }
+
+  bool all_empty() const {
+    return std::all_of(queues_.begin(), queues_.end(), [](const Queue& q) { return q.empty(); });
   }
 
   int capacity() const {
@@ -99,7 +123,7 @@ class BestFirst {
     if (on_progress_ && opt_.progress_every_s > 0 &&
         std::chrono::duration<double>(Clock::now() - last_progress_).count() >= opt_.progress_every_s) {
       last_progress_ = Clock::now();
-      const Node& n = nodes_[queue_.empty() ? 0 : queue_.top().second];
+      const Node& n = nodes_[queues_[0].empty() ? 0 : queues_[0].top().second];
       on_progress_({stats_.expanded, stats_.nodes, stats_.hits, n.self_crossings, n.quads, n.depth,
                     best_ > 0 ? best_ : -1, t});
     }
@@ -159,12 +183,14 @@ class BestFirst {
     if (g.num_vertices() <= sym::Canonizer::max_vertices && !seen_or_finish(state)) return;
     if (nodes_.size() >= opt_.max_nodes) return;
     const Node n{parent, static_cast<std::uint16_t>(flip), static_cast<std::uint16_t>(state.depth()),
-                 static_cast<std::uint16_t>(opt_.weight_self_crossings ? count_chords(g).self_crossings : 0),
+                 static_cast<std::uint16_t>(crossings_ ? count_chords(g).self_crossings : 0),
                  static_cast<std::uint16_t>(g.num_quads())};
     if (!can_improve(n)) return;
     nodes_.push_back(n);
+    expanded_.push_back(false);
     ++stats_.nodes;
-    queue_.push({score(n), static_cast<std::int32_t>(nodes_.size() - 1)});
+    for (std::size_t i = 0; i < queues_.size(); ++i)
+      queues_[i].push({score(n, opt_.scores[i]), static_cast<std::int32_t>(nodes_.size() - 1)});
   }
 
   /// Replays the flips from the boundary to region id, then keeps each
@@ -198,6 +224,7 @@ class BestFirst {
 MeshSearchStats find_mesh(const QuadMesh& boundary, const MeshSearchOptions& opt,
                           const MeshCallback& on_found, const MeshProgressCallback& on_progress) {
   require_even_sphere(boundary);
+  if (opt.scores.empty()) throw std::invalid_argument("find_mesh: no region score");
   BestFirst s(boundary, opt, on_found, on_progress);
   return s.run();
 }

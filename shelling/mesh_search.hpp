@@ -4,16 +4,19 @@
 // (shelling/table_completion.hpp).
 //
 // Best-first rather than depth-first: the partial meshes met are kept as
-// (parent, flip) and the next one expanded is the one whose region has the
-// smallest score: by default its number of quads, the fewest flips first
-// among equals. The table holds small boundaries, and a buffered completion
-// costs flips + quads + table hexahedra, so the regions with the fewest quads
-// are both the likeliest hits and the cheapest ones. (Measured with the
-// n <= 10 table, 60 s each: 40 hexahedra for the spindle after 0.4 s and 36
-// for the pyramid after 0.25 s, against 46 and 46 with the earlier default
-// that put 100 per self-crossing quad (shelling/chords.hpp) before the quads;
-// docs/benchmarks.md. `hexcp mesh --weights SC,Q,F` sets the weights per
-// self-crossing quad, per quad and per flip.) A region met
+// (parent, flip) and expanded in the order of a score of their region
+// (smaller first, the fewest flips first among equals): by default its
+// number of quads. The table holds small boundaries, and a buffered
+// completion costs flips + quads + table hexahedra, so the regions with the
+// fewest quads are both the likeliest hits and the cheapest ones (measured:
+// the spindle gets 40 hexahedra and the pyramid 36 in under a second,
+// against 46 and 46 with the earlier default, 100 per self-crossing quad
+// (shelling/chords.hpp) before the quads; docs/benchmarks.md). Several
+// scores keep one queue each over the same regions; the next region comes
+// from the queue that has used the least time so far, and each region is
+// expanded once (the self-crossings first reaches the table of the larger
+// trapezohedra where the quads first finds no hit in minutes: `hexcp mesh
+// --weights 0,1,0/100,1,0`). A region met
 // before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around
@@ -38,15 +41,20 @@
 
 namespace hexcp::shell {
 
+/// The score of a region: these weights times its self-crossing quads, its
+/// quads and its flips; smaller first.
+struct RegionScore {
+  int self_crossings = 0, quads = 1, flips = 0;
+};
+
 struct MeshSearchOptions {
   const ShellTable* table = nullptr;  ///< none: only closed cubes end a branch
   int max_flips = 80;                 ///< flips of the search at most
   int max_hexes = 0;                  ///< keep only meshes with fewer (0: no bound)
   std::uint64_t max_nodes = 30000000; ///< regions kept at most
-  /// The score of a region: these weights times its self-crossing quads,
-  /// its quads and its flips (the self-crossings are counted only when
-  /// their weight is not 0).
-  int weight_self_crossings = 0, weight_quads = 1, weight_flips = 0;
+  /// The scores: one queue each, sharing the time (the self-crossings are
+  /// counted only when some score weighs them). At least one.
+  std::vector<RegionScore> scores{{0, 1, 0}};
   CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
@@ -72,7 +80,7 @@ struct MeshSearchStats {
 
 struct MeshProgress {
   std::uint64_t expanded = 0, nodes = 0, hits = 0;
-  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last (self_crossings: 0 unless weighted)
+  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last (self_crossings: 0 unless weighed)
   int best_hexes = -1;
   double time_s = 0;
 };

@@ -68,3 +68,6 @@ add_test(NAME style.function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/script
 add_test(NAME bench.shelling_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/shelling.py $<TARGET_FILE:hexcp>
          table --to 5 --dir ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "5,74,74,True")
+# The trapezohedra benchmark, in a smoke mode (the cube and the spindle as trapezohedra, n <= 6 table).
+add_test(NAME bench.trapezohedra_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/trapezohedra.py $<TARGET_FILE:hexcp> --smoke)
+set_tests_properties(bench.trapezohedra_smoke PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "2 boundaries, every mesh a valid ball")

@@ -200,3 +200,35 @@ TEST_CASE("mesh search: the spindle and the pyramid with a small table give vali
                  << " expansions");
   }
 }
+
+TEST_CASE("mesh search: two scores share the search (each region expanded once), the mesh is valid") {
+  const shell::ShellTable t = shell::ShellTable::open(table_file(sanitized ? 6 : 7));
+  const QuadMesh b = boundary("spindle.mesh");
+  shell::MeshSearchOptions one, two;
+  one.table = two.table = &t;
+  two.scores = {{0, 1, 0}, {100, 1, 0}};
+  const shell::MeshSearchStats a = shell::find_mesh(b, one), c = shell::find_mesh(b, two);
+  REQUIRE(a.found.size() == 1);
+  REQUIRE(c.found.size() == 1);
+  const shell::MeshFound& m = c.found[0];
+  CHECK(check_hex_mesh(b, m.hexes, m.num_vertices).valid);
+  if (regina_available()) CHECK(regina_is_ball(m.hexes, m.num_vertices) == BallAnswer::Ball);
+  else CHECK(ball_by_shelling(m.hexes));
+  // Run to exhaustion (5 flips at most, no table) with one score, then with
+  // the same score twice: the same regions, each expanded once though both
+  // queues hold it (877 expansions of 10,408 regions kept, not twice as many).
+  shell::MeshSearchOptions small, twice;
+  small.max_flips = twice.max_flips = 5;
+  small.time_limit_s = twice.time_limit_s = 600;  // keep going: until no region is left
+  twice.scores = {{0, 1, 0}, {0, 1, 0}};
+  const shell::MeshSearchStats e1 = shell::find_mesh(b, small), e2 = shell::find_mesh(b, twice);
+  CHECK(e1.exhausted);
+  CHECK(e2.exhausted);
+  CHECK(e1.expanded > 100);
+  CHECK(e2.expanded == e1.expanded);
+  CHECK(e2.nodes == e1.nodes);
+  shell::MeshSearchOptions none;
+  none.table = &t;
+  none.scores.clear();
+  CHECK_THROWS_AS((void)shell::find_mesh(b, none), std::invalid_argument);
+}

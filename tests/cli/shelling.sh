@@ -50,7 +50,8 @@ MESH
 rc=0; out="$("$hexcp" mesh "$tmp/odd.mesh" 2>&1)" || rc=$?
 [[ $rc -eq 2 ]] && grep -qF "odd number of quads" <<<"$out" || fail "mesh odd: exit $rc: $out"
 # a malformed --weights: refused with the option named
-for w in "1,2" "1,2,x" "-1,1,1" "1,2,3,4" "1;2;3"; do
+for w in "1,2" "1,2,x" "-1,1,1" "1,2,3,4" "1;2;3" "1,2,3/" "1,2,3//1,2,3" "/1,2,3" \
+  "1,1,1/1,1,1/1,1,1/1,1,1/1,1,1/1,1,1/1,1,1/1,1,1/1,1,1"; do
   rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --weights "$w" 2>&1)" || rc=$?
   [[ $rc -eq 2 ]] && grep -qF -- "--weights" <<<"$out" || fail "mesh --weights $w: exit $rc: $out"
 done
@@ -90,6 +91,11 @@ json "$out" 'assert d["found"], d' "mesh --weights 100,1,0"
 # (the weights are used: with this table the two scores reach different meshes, 62 and 50 hexahedra)
 json "$out" "assert d['hexes'] != $default_hexes, d" "mesh --weights 100,1,0 against the default"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh-w/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the weighted mesh"
+# two scores, one queue each sharing the time: still a valid mesh
+out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --weights 0,1,0/100,1,0 -o "$tmp/mesh-2" --json 2>/dev/null)" ||
+  fail "mesh --weights 0,1,0/100,1,0 exited $?"
+json "$out" 'assert d["found"], d' "mesh --weights 0,1,0/100,1,0"
+"$hexcp" check "$data/spindle.mesh" "$tmp/mesh-2/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the two-score mesh"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the spindle's mesh"
 # with cavities remeshed afterwards (thesis 4.2): never larger, still a valid ball
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --simplify 1 --cavity-time 0.5 -o "$tmp/mesh-s" \
