@@ -44,14 +44,14 @@ class BestFirst {
     // far more than one that does not), skipping regions another queue
     // expanded already. With one score, the plain best-first order.
     std::vector<double> used(queues_.size(), 0.0);
-    while (!should_stop()) {
+    for (;;) {
       int turn = -1;
       for (std::size_t i = 0; i < queues_.size(); ++i) {
         Queue& q = queues_[i];
         while (!q.empty() && expanded_[q.top().second]) q.pop();
         if (!q.empty() && (turn < 0 || used[i] < used[turn])) turn = static_cast<int>(i);
       }
-      if (turn < 0) break;
+      if (turn < 0 || should_stop()) break;
       const std::int32_t id = queues_[turn].top().second;
       queues_[turn].pop();
       expanded_[id] = true;

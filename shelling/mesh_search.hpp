@@ -27,7 +27,7 @@
 // quads reached by k flips is dropped when k + ceil((q - 2) / 4) reaches
 // that size: each hexahedron still to come takes at most 4 quads off the
 // region net, the last one 6); without one it stops at the first. Memory:
-// about 70 bytes per region kept, at most `max_nodes`.
+// about 70 bytes per region kept, and 16 more per further score, at most `max_nodes` regions.
 #pragma once
 
 #include <atomic>
