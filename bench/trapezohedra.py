@@ -17,7 +17,9 @@ whether every mesh was found and checked a ball.
 import argparse, json, math, os, subprocess, sys, tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 from results_io import write_rows  # noqa: E402
+from make_examples import orient_outward_convex, write_medit  # noqa: E402  (the bundled examples' writer)
 
 # The thesis's figures for the trapezohedra it names (5.4, and 6.1 for the spindle's smallest known).
 THESIS = {4: "44 (census, 5.4); 40 smallest known (6.1)", 8: "67 (census, 5.4)", 10: "72 (census, 5.4)"}
@@ -36,33 +38,13 @@ def trapezohedron(n):
     lo = lambda k: 1 + n + k % n
     quads = [(0, up(k), lo(k), up(k + 1)) for k in range(n)]
     quads += [(2 * n + 1, lo(k), up(k + 1), lo(k + 1)) for k in range(n)]
-    # Orient each kite away from the origin (the solid is convex and contains it).
-    out = []
-    for q in quads:
-        a, b, d = (pts[q[i]] for i in (0, 1, 3))
-        u = [b[i] - a[i] for i in range(3)]
-        v = [d[i] - a[i] for i in range(3)]
-        nrm = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
-        out.append(q if sum(nrm[i] * a[i] for i in range(3)) > 0 else tuple(reversed(q)))
-    return pts, out
-
-
-def write_mesh(path, n, pts, quads):
-    with open(path, "w") as f:
-        f.write(f"# the {n}-gonal trapezohedron ({2 * n} kites), written by bench/trapezohedra.py\n")
-        f.write("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n%d\n" % len(pts))
-        for p in pts:
-            f.write("%.17g %.17g %.17g 0\n" % p)
-        f.write("\nQuadrilaterals\n%d\n" % len(quads))
-        for q in quads:
-            f.write(" ".join(str(v + 1) for v in q) + " 0\n")
-        f.write("\nEnd\n")
+    return pts, orient_outward_convex(pts, quads)
 
 
 def run(a, n, d):
     path = os.path.join(d, f"trapezohedron_{n}.mesh")
     pts, quads = trapezohedron(n)
-    write_mesh(path, n, pts, quads)
+    write_medit(path, [f"the {n}-gonal trapezohedron ({2 * n} kites), written by bench/trapezohedra.py"], pts, quads)
     out_dir = os.path.join(d, f"mesh_{n}")
     cmd = [a.hexcp, "mesh", path, "--table", a.table, "--time-limit", str(a.time_limit), "-o", out_dir,
            "--overwrite", "--json", "--quiet"] + (["--weights", a.weights] if a.weights else [])
