@@ -1,7 +1,6 @@
 // hexcp — the command: mesh. One hexahedral mesh of a sphere, by quad
 // flips finished from the table of small shellable boundaries (thesis
 // 5.2.2); with a time limit, the smallest found in that time.
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -248,8 +247,7 @@ int cmd_mesh(const std::vector<std::string>& args) {
   InterruptGuard guard;
   r.opt.interrupt = InterruptGuard::flag();
   r.opt.progress_every_s = r.quiet ? 0 : 5;
-  const bool crossings = std::any_of(r.opt.scores.begin(), r.opt.scores.end(),
-                                     [](const shell::RegionScore& w) { return w.self_crossings != 0; });
+  const bool crossings = r.opt.weighs_self_crossings();
   const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [crossings](const shell::MeshProgress& p) {
     std::cerr << "  " << std::fixed << std::setprecision(0) << p.time_s << " s: " << p.expanded
               << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes << "; next: ";

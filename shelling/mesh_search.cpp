@@ -78,8 +78,7 @@ class BestFirst {
   using Queue = std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
                                     std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>;
   std::vector<Queue> queues_ = std::vector<Queue>(opt_.scores.size());  ///< one per score
-  const bool crossings_ = std::any_of(opt_.scores.begin(), opt_.scores.end(),
-                                      [](const RegionScore& w) { return w.self_crossings != 0; });
+  const bool crossings_ = opt_.weighs_self_crossings();
   std::unordered_map<std::uint64_t, std::uint16_t> seen_;  ///< region -> fewest flips it was met at
   sym::Canonizer canonizer_;
   std::vector<std::uint8_t> code_;

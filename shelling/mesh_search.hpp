@@ -55,6 +55,12 @@ struct MeshSearchOptions {
   /// The scores: one queue each, sharing the time (the self-crossings are
   /// counted only when some score weighs them). At least one.
   std::vector<RegionScore> scores{{0, 1, 0}};
+  /// Whether some score weighs self-crossings (only then are they counted).
+  bool weighs_self_crossings() const {
+    for (const RegionScore& w : scores)
+      if (w.self_crossings != 0) return true;
+    return false;
+  }
   CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
