@@ -26,7 +26,8 @@ namespace {
 struct MeshRun {
   std::string file, table_file, out_dir;
   bool json = false, quiet = false, overwrite = false;
-  std::string weights;
+  std::string weights, fallback;
+  long long fallback_after = 0;  ///< checked, then opt.later_after
   shell::MeshSearchOptions opt;
   SimplifyOptions simplify;  ///< time_limit_s 0: no simplification
 };
@@ -44,8 +45,8 @@ bool parse_score(const std::string& text, shell::RegionScore* w) {
   return true;
 }
 
-/// "SC,Q,F[/SC,Q,F...]" into the search's scores (at most 8); false if malformed.
-bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
+/// "SC,Q,F[/SC,Q,F...]" into scores (at most 8); false if malformed.
+bool parse_weights(const std::string& text, std::vector<shell::RegionScore>* out) {
   std::vector<shell::RegionScore> scores;
   std::istringstream in(text);
   for (std::string one; std::getline(in, one, '/');) {
@@ -54,7 +55,7 @@ bool parse_weights(const std::string& text, shell::MeshSearchOptions* o) {
     scores.push_back(w);
   }
   if (scores.empty() || scores.size() > 8 || text.back() == '/') return false;
-  o->scores = scores;
+  *out = scores;
   return true;
 }
 
@@ -75,9 +76,21 @@ bool valid_mesh_options(MeshRun* r) {
               << max_seconds << " and 2 <= --cavity-size <= 30\n";
     return false;
   }
-  if (!parse_weights(r->weights, &r->opt)) {
+  if (!parse_weights(r->weights, &r->opt.scores)) {
     std::cerr << "hexcp mesh: --weights takes one to 8 scores SC,Q,F of integers 0..10000, joined by '/' (got '"
               << r->weights << "')\n";
+    return false;
+  }
+  if (r->fallback_after < 0) {
+    std::cerr << "hexcp mesh: need --fallback-after >= 0 (got " << r->fallback_after << ")\n";
+    return false;
+  }
+  r->opt.later_after = static_cast<std::uint64_t>(r->fallback_after);
+  r->opt.later_scores.clear();
+  if (r->fallback != "none" && !parse_weights(r->fallback, &r->opt.later_scores)) {
+    std::cerr << "hexcp mesh: --fallback takes 'none' or one to 8 scores SC,Q,F of integers 0..10000, joined "
+                 "by '/' (got '"
+              << r->fallback << "')\n";
     return false;
   }
   return true;
@@ -99,6 +112,11 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "weights", po::value(&r->weights)->default_value("0,1,0"),
       "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip, smallest "
       "first; several scores joined by '/' keep one queue each and share the time")(
+      "fallback", po::value(&r->fallback)->default_value("100,1,0"),
+      "scores (as --weights) added when --fallback-after regions have been expanded without a mesh: the "
+      "search then starts again from the boundary, one queue per score; or 'none'")(
+      "fallback-after", po::value(&r->fallback_after)->default_value(20000),
+      "regions expanded without a mesh before the --fallback scores join")(
       "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
       "cavity-size", po::value(&r->simplify.max_cavity)->default_value(10),
@@ -179,6 +197,9 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
   else
     human << (st.interrupted ? "INTERRUPTED: " : "") << "no mesh found"
           << (st.exhausted ? " (the search ran out of regions)" : "") << "\n";
+  if (st.later_joined >= 0)
+    human << "  no mesh after " << st.later_joined
+          << " regions expanded: searched again from the boundary with the --fallback scores added\n";
   human << "  " << st.expanded << " regions expanded, " << st.nodes << " kept, " << st.lookups
         << " table lookups, " << plural(st.hits, "hit", "hits") << " (" << st.direct << " finished directly, "
         << st.buffered << " through a buffer layer), " << st.time_s << " s\n";
@@ -203,6 +224,7 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
       .unum("lookups", st.lookups)
       .unum("hits", st.hits)
       .boolean("interrupted", st.interrupted)
+      .num_or_null("fallback_joined_after", st.later_joined)
       .real("time_s", st.time_s)
       .str("table", r.table_file)
       .str("output", r.out_dir);

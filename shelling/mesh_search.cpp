@@ -37,14 +37,20 @@ class BestFirst {
         last_progress_(start_), best_(o.max_hexes > 0 ? o.max_hexes : 0) {}
 
   MeshSearchStats run() {
-    ShellState root(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
-    keep(root, -1, 0);
+    start(opt_.scores);
     // One queue per score; the next region comes from the queue that has
     // used the least time so far (an expansion that meets table hits costs
     // far more than one that does not), skipping regions another queue
     // expanded already. With one score, the plain best-first order.
     std::vector<double> used(queues_.size(), 0.0);
     for (;;) {
+      if (later_due()) {
+        stats_.later_joined = static_cast<std::int64_t>(stats_.expanded);
+        std::vector<RegionScore> all = opt_.scores;
+        all.insert(all.end(), opt_.later_scores.begin(), opt_.later_scores.end());
+        start(all);
+        used.assign(queues_.size(), 0.0);
+      }
       int turn = -1;
       for (std::size_t i = 0; i < queues_.size(); ++i) {
         Queue& q = queues_[i];
@@ -77,8 +83,9 @@ class BestFirst {
   std::vector<bool> expanded_;  ///< per region kept
   using Queue = std::priority_queue<std::pair<std::uint64_t, std::int32_t>,
                                     std::vector<std::pair<std::uint64_t, std::int32_t>>, std::greater<>>;
-  std::vector<Queue> queues_ = std::vector<Queue>(opt_.scores.size());  ///< one per score
-  const bool crossings_ = opt_.weighs_self_crossings();
+  std::vector<RegionScore> scores_;  ///< one per queue
+  std::vector<Queue> queues_;
+  bool crossings_ = false;  ///< whether the scores of the queues weigh self-crossings
   std::unordered_map<std::uint64_t, std::uint16_t> seen_;  ///< region -> fewest flips it was met at
   sym::Canonizer canonizer_;
   std::vector<std::uint8_t> code_;
@@ -102,6 +109,25 @@ class BestFirst {
                             static_cast<std::uint64_t>(w.quads) * n.quads +
                             static_cast<std::uint64_t>(w.flips) * n.depth;
     return s << 16 | n.depth;
+  }
+
+  /// Whether to start again with the later scores now: not done yet, no
+  /// mesh found, enough regions expanded.
+  bool later_due() const {
+    return !opt_.later_scores.empty() && stats_.later_joined < 0 && stats_.found.empty() &&
+           stats_.expanded >= opt_.later_after;
+  }
+  /// A search from the boundary with these scores, one queue each (the
+  /// regions kept before are forgotten).
+  void start(const std::vector<RegionScore>& scores) {
+    scores_ = scores;
+    crossings_ = std::any_of(scores.begin(), scores.end(), [](const RegionScore& w) { return w.self_crossings != 0; });
+    queues_.assign(scores_.size(), Queue());
+    nodes_.clear();
+    expanded_.clear();
+    seen_.clear();
+    ShellState root(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
+    keep(root, -1, 0);
   }
 
   bool all_empty() const {
@@ -189,7 +215,7 @@ class BestFirst {
     expanded_.push_back(false);
     ++stats_.nodes;
     for (std::size_t i = 0; i < queues_.size(); ++i)
-      queues_[i].push({score(n, opt_.scores[i]), static_cast<std::int32_t>(nodes_.size() - 1)});
+      queues_[i].push({score(n, scores_[i]), static_cast<std::int32_t>(nodes_.size() - 1)});
   }
 
   /// Replays the flips from the boundary to region id, then keeps each

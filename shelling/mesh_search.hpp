@@ -16,7 +16,12 @@
 // from the queue that has used the least time so far, and each region is
 // expanded once (the self-crossings first reaches the table of the larger
 // trapezohedra where the quads first finds no hit in minutes: `hexcp mesh
-// --weights 0,1,0/100,1,0`). A region met
+// --weights 0,1,0/100,1,0`). If no mesh is found within a number of
+// expansions, the search can start again from the boundary with more scores
+// (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
+// first after 20,000 expansions: the boundaries its fewest quads first
+// meshes at all it meshes within that, and the two queues from the start
+// mesh the larger trapezohedra in seconds; docs/benchmarks.md). A region met
 // before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around
@@ -55,12 +60,18 @@ struct MeshSearchOptions {
   /// The scores: one queue each, sharing the time (the self-crossings are
   /// counted only when some score weighs them). At least one.
   std::vector<RegionScore> scores{{0, 1, 0}};
-  /// Whether some score weighs self-crossings (only then are they counted).
+  /// Whether some score weighs self-crossings (only then are they counted,
+  /// until the later scores join).
   bool weighs_self_crossings() const {
     for (const RegionScore& w : scores)
       if (w.self_crossings != 0) return true;
     return false;
   }
+  /// If no mesh is found by the time `later_after` regions have been
+  /// expanded, the search starts again from the boundary with these scores
+  /// added to `scores` (one queue each, sharing the time). None: never.
+  std::vector<RegionScore> later_scores;
+  std::uint64_t later_after = 0;
   CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
   const std::atomic<bool>* interrupt = nullptr;
@@ -80,6 +91,9 @@ struct MeshSearchStats {
   std::uint64_t lookups = 0, hits = 0, direct = 0, buffered = 0, repeats = 0;
   bool exhausted = false;   ///< no region left to expand
   bool interrupted = false;
+  /// Regions expanded when the search started again with the later scores
+  /// (-1: it did not).
+  std::int64_t later_joined = -1;
   double time_s = 0;
   std::vector<MeshFound> found;  ///< each mesh better than the ones before
 };

@@ -227,6 +227,18 @@ TEST_CASE("mesh search: two scores share the search (each region expanded once),
   CHECK(e1.expanded > 100);
   CHECK(e2.expanded == e1.expanded);
   CHECK(e2.nodes == e1.nodes);
+  CHECK(e1.later_joined == -1);
+  // A fallback after 100 expansions without a mesh: the search starts again
+  // from the boundary with the score twice, so it expands the 100, then
+  // exactly the regions of the search with one score (nothing kept from
+  // before the restart, nothing lost).
+  shell::MeshSearchOptions restart = small;
+  restart.later_scores = {{0, 1, 0}};
+  restart.later_after = 100;
+  const shell::MeshSearchStats e3 = shell::find_mesh(b, restart);
+  CHECK(e3.exhausted);
+  CHECK(e3.later_joined == 100);
+  CHECK(e3.expanded == 100 + e1.expanded);
   shell::MeshSearchOptions none;
   none.table = &t;
   none.scores.clear();

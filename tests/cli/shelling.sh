@@ -55,6 +55,12 @@ for w in "1,2" "1,2,x" "-1,1,1" "1,2,3,4" "1;2;3" "1,2,3/" "1,2,3//1,2,3" "/1,2,
   rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --weights "$w" 2>&1)" || rc=$?
   [[ $rc -eq 2 ]] && grep -qF -- "--weights" <<<"$out" || fail "mesh --weights $w: exit $rc: $out"
 done
+for w in "1,2" "nothing" "1,2,3/"; do
+  rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --fallback "$w" 2>&1)" || rc=$?
+  [[ $rc -eq 2 ]] && grep -qF -- "--fallback" <<<"$out" || fail "mesh --fallback $w: exit $rc: $out"
+done
+rc=0; out="$("$hexcp" mesh "$data/spindle.mesh" --fallback-after -1 2>&1)" || rc=$?
+[[ $rc -eq 2 ]] && grep -qF -- "fallback-after" <<<"$out" || fail "mesh --fallback-after -1: exit $rc: $out"
 
 # table: Table 5.1 up to 6 hexahedra, written and read back
 out="$("$hexcp" table build --max-hexes 6 -o "$tmp/t6.bin" --json 2>/dev/null)" || fail "table build exited $?"
@@ -84,6 +90,15 @@ rc=0; out="$("$hexcp" table info "$data/cube.mesh" 2>&1)" || rc=$?
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --json 2>/dev/null)" || fail "mesh exited $?"
 json "$out" 'assert d["found"] and d["hexes"] == d["search_hexes"] + d["buffer_hexes"] + d["table_hexes"], d' "mesh --json"
 default_hexes="$(tail -n 1 <<<"$out" | python3 -c 'import json, sys; print(json.loads(sys.stdin.read())["hexes"])')"
+json "$out" 'assert d["fallback_joined_after"] is None, d' "mesh: found before the fallback"
+# the fallback scores at once (after 0 regions: the search starts again with both queues): a valid mesh
+out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --fallback-after 0 -o "$tmp/mesh-f" --json 2>/dev/null)" ||
+  fail "mesh --fallback-after 0 exited $?"
+json "$out" 'assert d["found"] and d["fallback_joined_after"] == 0, d' "mesh --fallback-after 0"
+"$hexcp" check "$data/spindle.mesh" "$tmp/mesh-f/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the fallback's mesh"
+out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --fallback none --fallback-after 0 --json 2>/dev/null)" ||
+  fail "mesh --fallback none exited $?"
+json "$out" "assert d['fallback_joined_after'] is None and d['hexes'] == $default_hexes, d" "mesh --fallback none"
 # other weights of the score (the earlier default, self-crossings first): still a valid mesh
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --weights 100,1,0 -o "$tmp/mesh-w" --json 2>/dev/null)" ||
   fail "mesh --weights exited $?"
