@@ -116,7 +116,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "scores (as --weights) added when --fallback-after regions have been expanded without a mesh: the "
       "search then starts again from the boundary, one queue per score; or 'none'")(
       "fallback-after", po::value(&r->fallback_after)->default_value(20000),
-      "regions expanded without a mesh before the --fallback scores join")(
+      "regions expanded without a mesh before the search starts again with the --fallback scores")(
       "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
       "cavity-size", po::value(&r->simplify.max_cavity)->default_value(10),
@@ -197,8 +197,8 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
   else
     human << (st.interrupted ? "INTERRUPTED: " : "") << "no mesh found"
           << (st.exhausted ? " (the search ran out of regions)" : "") << "\n";
-  if (st.later_joined >= 0)
-    human << "  no mesh after " << st.later_joined
+  if (st.restarted_after >= 0)
+    human << "  no mesh after " << st.restarted_after
           << " regions expanded: searched again from the boundary with the --fallback scores added\n";
   human << "  " << st.expanded << " regions expanded, " << st.nodes << " kept, " << st.lookups
         << " table lookups, " << plural(st.hits, "hit", "hits") << " (" << st.direct << " finished directly, "
@@ -224,7 +224,7 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
       .unum("lookups", st.lookups)
       .unum("hits", st.hits)
       .boolean("interrupted", st.interrupted)
-      .num_or_null("fallback_joined_after", st.later_joined)
+      .num_or_null("fallback_started_after", st.restarted_after)
       .real("time_s", st.time_s)
       .str("table", r.table_file)
       .str("output", r.out_dir);

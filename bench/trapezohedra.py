@@ -62,7 +62,7 @@ def run(a, n, d):
             "interior_vertices": m.get("interior_vertices"), "search_hexes": m.get("search_hexes"),
             "buffer_hexes": m.get("buffer_hexes"), "table_hexes": m.get("table_hexes"),
             "found_after_s": m.get("found_after_s"), "expanded": m["expanded"], "hits": m["hits"],
-            "fallback_joined_after": m.get("fallback_joined_after"),
+            "fallback_started_after": m.get("fallback_started_after"),
             "time_s": m["time_s"], "valid_ball": ball, "weights": a.weights or "default",
             "thesis_hexes": THESIS.get(n, ""),
             "table": os.path.basename(a.table)}

@@ -45,7 +45,7 @@ class BestFirst {
     std::vector<double> used(queues_.size(), 0.0);
     for (;;) {
       if (later_due()) {
-        stats_.later_joined = static_cast<std::int64_t>(stats_.expanded);
+        stats_.restarted_after = static_cast<std::int64_t>(stats_.expanded);
         std::vector<RegionScore> all = opt_.scores;
         all.insert(all.end(), opt_.later_scores.begin(), opt_.later_scores.end());
         start(all);
@@ -114,7 +114,7 @@ class BestFirst {
   /// Whether to start again with the later scores now: not done yet, no
   /// mesh found, enough regions expanded.
   bool later_due() const {
-    return !opt_.later_scores.empty() && stats_.later_joined < 0 && stats_.found.empty() &&
+    return !opt_.later_scores.empty() && stats_.restarted_after < 0 && stats_.found.empty() &&
            stats_.expanded >= opt_.later_after;
   }
   /// A search from the boundary with these scores, one queue each (the

@@ -19,8 +19,8 @@
 // --weights 0,1,0/100,1,0`). If no mesh is found within a number of
 // expansions, the search can start again from the boundary with more scores
 // (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
-// first after 20,000 expansions: the boundaries its fewest quads first
-// meshes at all it meshes within that, and the two queues from the start
+// first after 20,000 expansions: the boundaries the fewest quads first
+// meshes at all, it meshes within that, and the two queues from the start
 // mesh the larger trapezohedra in seconds; docs/benchmarks.md). A region met
 // before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
@@ -60,8 +60,8 @@ struct MeshSearchOptions {
   /// The scores: one queue each, sharing the time (the self-crossings are
   /// counted only when some score weighs them). At least one.
   std::vector<RegionScore> scores{{0, 1, 0}};
-  /// Whether some score weighs self-crossings (only then are they counted,
-  /// until the later scores join).
+  /// Whether some score weighs self-crossings (only then are they counted;
+  /// after a restart, when a score of the restart does).
   bool weighs_self_crossings() const {
     for (const RegionScore& w : scores)
       if (w.self_crossings != 0) return true;
@@ -93,7 +93,7 @@ struct MeshSearchStats {
   bool interrupted = false;
   /// Regions expanded when the search started again with the later scores
   /// (-1: it did not).
-  std::int64_t later_joined = -1;
+  std::int64_t restarted_after = -1;
   double time_s = 0;
   std::vector<MeshFound> found;  ///< each mesh better than the ones before
 };

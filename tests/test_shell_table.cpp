@@ -227,7 +227,7 @@ TEST_CASE("mesh search: two scores share the search (each region expanded once),
   CHECK(e1.expanded > 100);
   CHECK(e2.expanded == e1.expanded);
   CHECK(e2.nodes == e1.nodes);
-  CHECK(e1.later_joined == -1);
+  CHECK(e1.restarted_after == -1);
   // A fallback after 100 expansions without a mesh: the search starts again
   // from the boundary with the score twice, so it expands the 100, then
   // exactly the regions of the search with one score (nothing kept from
@@ -237,7 +237,7 @@ TEST_CASE("mesh search: two scores share the search (each region expanded once),
   restart.later_after = 100;
   const shell::MeshSearchStats e3 = shell::find_mesh(b, restart);
   CHECK(e3.exhausted);
-  CHECK(e3.later_joined == 100);
+  CHECK(e3.restarted_after == 100);
   CHECK(e3.expanded == 100 + e1.expanded);
   shell::MeshSearchOptions none;
   none.table = &t;

@@ -90,15 +90,15 @@ rc=0; out="$("$hexcp" table info "$data/cube.mesh" 2>&1)" || rc=$?
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" -o "$tmp/mesh" --json 2>/dev/null)" || fail "mesh exited $?"
 json "$out" 'assert d["found"] and d["hexes"] == d["search_hexes"] + d["buffer_hexes"] + d["table_hexes"], d' "mesh --json"
 default_hexes="$(tail -n 1 <<<"$out" | python3 -c 'import json, sys; print(json.loads(sys.stdin.read())["hexes"])')"
-json "$out" 'assert d["fallback_joined_after"] is None, d' "mesh: found before the fallback"
+json "$out" 'assert d["fallback_started_after"] is None, d' "mesh: found before the fallback"
 # the fallback scores at once (after 0 regions: the search starts again with both queues): a valid mesh
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --fallback-after 0 -o "$tmp/mesh-f" --json 2>/dev/null)" ||
   fail "mesh --fallback-after 0 exited $?"
-json "$out" 'assert d["found"] and d["fallback_joined_after"] == 0, d' "mesh --fallback-after 0"
+json "$out" 'assert d["found"] and d["fallback_started_after"] == 0, d' "mesh --fallback-after 0"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh-f/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the fallback's mesh"
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --fallback none --fallback-after 0 --json 2>/dev/null)" ||
   fail "mesh --fallback none exited $?"
-json "$out" "assert d['fallback_joined_after'] is None and d['hexes'] == $default_hexes, d" "mesh --fallback none"
+json "$out" "assert d['fallback_started_after'] is None and d['hexes'] == $default_hexes, d" "mesh --fallback none"
 # other weights of the score (the earlier default, self-crossings first): still a valid mesh
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --weights 100,1,0 -o "$tmp/mesh-w" --json 2>/dev/null)" ||
   fail "mesh --weights exited $?"
