@@ -19,9 +19,9 @@
 // --weights 0,1,0/100,1,0`). If no mesh is found within a number of
 // expansions, the search can start again from the boundary with more scores
 // (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
-// first after 20,000 expansions: the boundaries the fewest quads first
-// meshes at all, it meshes within that, and the two queues from the start
-// mesh the larger trapezohedra in seconds; docs/benchmarks.md). A region met
+// first after 20,000 expansions: on the boundaries measured, wherever the
+// fewest quads first found a mesh within a minute it did within that, and
+// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks.md). A region met
 // before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around
