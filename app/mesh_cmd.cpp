@@ -269,11 +269,10 @@ int cmd_mesh(const std::vector<std::string>& args) {
   InterruptGuard guard;
   r.opt.interrupt = InterruptGuard::flag();
   r.opt.progress_every_s = r.quiet ? 0 : 5;
-  const bool crossings = r.opt.weighs_self_crossings();
-  const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [crossings](const shell::MeshProgress& p) {
+  const shell::MeshSearchStats st = shell::find_mesh(boundary, r.opt, on_found, [](const shell::MeshProgress& p) {
     std::cerr << "  " << std::fixed << std::setprecision(0) << p.time_s << " s: " << p.expanded
               << " regions expanded, " << p.hits << " table hits, best " << p.best_hexes << "; next: ";
-    if (crossings) std::cerr << p.self_crossings << " self-crossings, ";
+    if (p.self_crossings >= 0) std::cerr << p.self_crossings << " self-crossings, ";
     std::cerr << p.quads << " quads, " << p.flips << " flips\n";
   });
   SimplifyStats simplified;

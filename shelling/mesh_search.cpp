@@ -121,7 +121,7 @@ class BestFirst {
   /// regions kept before are forgotten).
   void start(const std::vector<RegionScore>& scores) {
     scores_ = scores;
-    crossings_ = std::any_of(scores.begin(), scores.end(), [](const RegionScore& w) { return w.self_crossings != 0; });
+    crossings_ = weighs_self_crossings(scores);
     queues_.assign(scores_.size(), Queue());
     nodes_.clear();
     expanded_.clear();
@@ -149,8 +149,8 @@ class BestFirst {
         std::chrono::duration<double>(Clock::now() - last_progress_).count() >= opt_.progress_every_s) {
       last_progress_ = Clock::now();
       const Node& n = nodes_[queues_[0].empty() ? 0 : queues_[0].top().second];
-      on_progress_({stats_.expanded, stats_.nodes, stats_.hits, n.self_crossings, n.quads, n.depth,
-                    best_ > 0 ? best_ : -1, t});
+      const int crossings = crossings_ ? n.self_crossings : -1;
+      on_progress_({stats_.expanded, stats_.nodes, stats_.hits, crossings, n.quads, n.depth, best_ > 0 ? best_ : -1, t});
     }
     return stopped_;
   }

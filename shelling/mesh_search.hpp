@@ -52,21 +52,23 @@ struct RegionScore {
   int self_crossings = 0, quads = 1, flips = 0;
 };
 
+/// Whether some of these scores weighs self-crossings (only then are they
+/// counted).
+inline bool weighs_self_crossings(const std::vector<RegionScore>& scores) {
+  for (const RegionScore& w : scores)
+    if (w.self_crossings != 0) return true;
+  return false;
+}
+
 struct MeshSearchOptions {
   const ShellTable* table = nullptr;  ///< none: only closed cubes end a branch
   int max_flips = 80;                 ///< flips of the search at most
   int max_hexes = 0;                  ///< keep only meshes with fewer (0: no bound)
   std::uint64_t max_nodes = 30000000; ///< regions kept at most
   /// The scores: one queue each, sharing the time (the self-crossings are
-  /// counted only when some score weighs them). At least one.
+  /// counted only when some score weighs them: weighs_self_crossings). At
+  /// least one.
   std::vector<RegionScore> scores{{0, 1, 0}};
-  /// Whether some score weighs self-crossings (only then are they counted;
-  /// after a restart, when a score of the restart does).
-  bool weighs_self_crossings() const {
-    for (const RegionScore& w : scores)
-      if (w.self_crossings != 0) return true;
-    return false;
-  }
   /// If no mesh is found by the time `later_after` regions have been
   /// expanded, the search starts again from the boundary with these scores
   /// added to `scores` (one queue each, sharing the time). None: never.
@@ -100,7 +102,9 @@ struct MeshSearchStats {
 
 struct MeshProgress {
   std::uint64_t expanded = 0, nodes = 0, hits = 0;
-  int self_crossings = 0, quads = 0, flips = 0;  ///< of the region expanded last (self_crossings: 0 unless weighed)
+  /// Of the next region of the first queue; self_crossings -1 where no
+  /// score of the search weighs them (they are not counted then).
+  int self_crossings = -1, quads = 0, flips = 0;
   int best_hexes = -1;
   double time_s = 0;
 };
