@@ -78,6 +78,19 @@ endforeach()
 add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
 target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
 
+# Precompiled Gecode (and, below, Boost and doctest) headers: parsing them is
+# most of a translation unit's compile time here (1.6-3.3 s each, measured).
+# -DHEXCP_PCH=OFF builds without (to check that every file includes what it
+# uses).
+option(HEXCP_PCH "Precompile the Gecode, Boost and doctest headers" ON)
+function(hexcp_precompile target)
+  if(HEXCP_PCH)
+    target_precompile_headers(${target} PRIVATE <gecode/kernel.hh> <gecode/int.hh> <gecode/search.hh>
+                              <memory> <string> <vector> ${ARGN})
+  endif()
+endfunction()
+hexcp_precompile(hexcp_rules)
+
 # shelling/: the Chapter 5 engine (quad flips, shelling search, table of
 # small shellable boundaries), beside model/: mesh/ and symmetry/ only.
 file(GLOB HEXCP_SHELLING_SOURCES CONFIGURE_DEPENDS shelling/*.cpp)
@@ -87,6 +100,8 @@ target_link_libraries(hexcp_shelling PUBLIC hexcp_symmetry hexcp_mesh)
 file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
 target_link_libraries(hexcp_model PUBLIC hexcp_rules)
+# (no precompiled headers: with them g++ 12 warns -Warray-bounds, falsely,
+# on the string literals of RuleSet::names; one file, little to gain)
 
 # MPI (Debian: libboost-mpi-dev, openmpi-bin) runs the decomposed search over
 # several processes (hexcp search --mpi); without it the build still works
@@ -140,6 +155,7 @@ else()
 endif()
 add_library(hexcp_search STATIC ${HEXCP_SEARCH_SOURCES})
 target_link_libraries(hexcp_search PUBLIC hexcp_model PRIVATE hexcp_gecode_par)
+hexcp_precompile(hexcp_search)
 if(HEXCP_HAVE_MPI)
   target_link_libraries(hexcp_search PRIVATE Boost::mpi MPI::MPI_CXX)
 endif()
@@ -151,6 +167,7 @@ list(REMOVE_ITEM HEXCP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(hexcp_app STATIC ${HEXCP_APP_SOURCES})
 target_link_libraries(hexcp_app PUBLIC hexcp_search hexcp_shelling Boost::program_options)
 target_compile_definitions(hexcp_app PUBLIC HEXCP_VERSION="${PROJECT_VERSION}")
+hexcp_precompile(hexcp_app <boost/program_options.hpp>)
 add_executable(hexcp app/main.cpp)
 target_link_libraries(hexcp PRIVATE hexcp_app)
 
