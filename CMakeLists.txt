@@ -80,8 +80,8 @@ target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minim
 
 # Precompiled Gecode (and, below, Boost and doctest) headers: parsing them is
 # most of a translation unit's compile time here (1.6-3.3 s each, measured).
-# -DHEXCP_PCH=OFF builds without (to check that every file includes what it
-# uses).
+# -DHEXCP_PCH=OFF builds without: the sanitizer build of scripts/run-tests.sh
+# does, so that a file that does not include what it uses fails there.
 option(HEXCP_PCH "Precompile the Gecode, Boost and doctest headers" ON)
 function(hexcp_precompile target)
   if(HEXCP_PCH)

@@ -2,7 +2,8 @@
 # Builds hexcp and runs the whole test suite twice:
 #   1. Release build in build/, ctest;
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer build (RelWithDebInfo,
-#      -O1 -g1) in build-asan/, without MPI, ctest.
+#      -O1 -g1) in build-asan/, without MPI and without precompiled headers,
+#      ctest.
 #
 #   scripts/run-tests.sh            both
 #   scripts/run-tests.sh release    the Release build only
@@ -53,8 +54,10 @@ if [[ "$what" != release ]]; then
   # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line): measured on this
   # machine, the build takes 9.4 min instead of 13.1 with -O2 -g and the tests 6.1 min instead
   # of 4.9 (docs/benchmarks.md): about 2.5 minutes less in all.
-  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+  # Without precompiled headers (-DHEXCP_PCH=OFF), so that a file that does not include what it
+  # uses fails here (the Release build's precompiled headers would hide it).
+  cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DHEXCP_PCH=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
   cmake --build "$asan_build" -j "$jobs"
   # Leak checking is on: Gecode frees what hexcp's spaces allocate, and the
   # suite passes with it. Any UB report aborts (the build also sets
