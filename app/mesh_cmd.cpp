@@ -45,6 +45,9 @@ bool parse_score(const std::string& text, shell::RegionScore* w) {
   return true;
 }
 
+/// What --weights and --fallback take, for their error messages.
+constexpr const char* kScoresSyntax = "one to 8 scores SC,Q,F of integers 0..10000, joined by '/'";
+
 /// "SC,Q,F[/SC,Q,F...]" into scores (at most 8); false if malformed.
 bool parse_weights(const std::string& text, std::vector<shell::RegionScore>* out) {
   std::vector<shell::RegionScore> scores;
@@ -77,8 +80,7 @@ bool valid_mesh_options(MeshRun* r) {
     return false;
   }
   if (!parse_weights(r->weights, &r->opt.scores)) {
-    std::cerr << "hexcp mesh: --weights takes one to 8 scores SC,Q,F of integers 0..10000, joined by '/' (got '"
-              << r->weights << "')\n";
+    std::cerr << "hexcp mesh: --weights takes " << kScoresSyntax << " (got '" << r->weights << "')\n";
     return false;
   }
   if (r->fallback_after < 0) {
@@ -86,11 +88,8 @@ bool valid_mesh_options(MeshRun* r) {
     return false;
   }
   r->opt.later_after = static_cast<std::uint64_t>(r->fallback_after);
-  r->opt.later_scores.clear();
   if (r->fallback != "none" && !parse_weights(r->fallback, &r->opt.later_scores)) {
-    std::cerr << "hexcp mesh: --fallback takes 'none' or one to 8 scores SC,Q,F of integers 0..10000, joined "
-                 "by '/' (got '"
-              << r->fallback << "')\n";
+    std::cerr << "hexcp mesh: --fallback takes 'none' or " << kScoresSyntax << " (got '" << r->fallback << "')\n";
     return false;
   }
   return true;

@@ -21,8 +21,8 @@
 // (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
 // first after 20,000 expansions: on the boundaries measured, wherever the
 // fewest quads first found a mesh within a minute it did within that, and
-// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks.md). A region met
-// before (up to isomorphism: the 64-bit hash of its canonical code) is not
+// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks.md).
+// A region met before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around
 // it differ), which can only lose meshes, never make one invalid. At every region kept: closed if it
