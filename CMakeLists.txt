@@ -15,7 +15,7 @@ option(HEXCP_TESTS "Build the tests" ON)
 
 find_package(Gecode 6.2 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # geometry/ only
 
 add_compile_options(-Wall -Wextra)
 # Bit rows are counted with popcount: use the instruction on x86-64 (every
@@ -29,9 +29,6 @@ if(HEXCP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The layers, each a library that depends only on those below it:
-#   mesh  <-  symmetry (plain)  <-  rules (propagators, branchers, symmetry)  <-  model  <-  search  <-  hexcp, examples
-#                               <-  shelling (beside model)                                        <-  hexcp
 # Regina (Debian: regina-normal-dev) decides whether a mesh is a ball; without
 # it the build still works and says it cannot decide.
 option(HEXCP_REGINA "Use Regina to recognise 3-balls, if found" ON)
@@ -47,7 +44,20 @@ if(HEXCP_REGINA)
 endif()
 message(STATUS "hexcp: Regina ball recognition: ${HEXCP_HAVE_REGINA}")
 
-file(GLOB HEXCP_MESH_SOURCES CONFIGURE_DEPENDS mesh/*.cpp)
+# One library per folder; each links only the folders below it, so that a
+# call upward is a link error (and tests/layering.py checks the includes):
+#   mesh  <-  geometry (Eigen, private)
+#   mesh  <-  state (the partial-mesh state; Gecode's kernel)
+#   mesh  <-  symmetry (automorphisms, canonical codes; no Gecode)
+#   state, symmetry  <-  propagators  <-  branchers  <-  model  <-  search  <-  simplify
+#   mesh, symmetry  <-  shelling (beside model)
+#   everything  <-  app (hexcp), examples
+function(hexcp_folder_sources var folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  set(${var} ${sources} PARENT_SCOPE)
+endfunction()
+
+hexcp_folder_sources(HEXCP_MESH_SOURCES mesh)
 list(REMOVE_ITEM HEXCP_MESH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh/ball_test_regina.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/mesh/ball_test_none.cpp)
 if(HEXCP_HAVE_REGINA)
@@ -57,29 +67,29 @@ else()
 endif()
 add_library(hexcp_mesh STATIC ${HEXCP_MESH_SOURCES})
 target_include_directories(hexcp_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcp_mesh PUBLIC Eigen3::Eigen)
 if(HEXCP_HAVE_REGINA)
   target_include_directories(hexcp_mesh SYSTEM PRIVATE ${REGINA_INCLUDE_DIR})
   target_link_libraries(hexcp_mesh PRIVATE ${REGINA_ENGINE_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 endif()
 
-# symmetry/ without Gecode (automorphisms, isomorphism, canonical codes and
-# forms): its own library, under the rules and the shelling engine.
-set(HEXCP_SYMMETRY_PLAIN symmetry/quad_graph.cpp symmetry/automorphisms.cpp
-    symmetry/canonical_code.cpp symmetry/mesh_class.cpp symmetry/boundary_symmetry.cpp
-    symmetry/sibling_dominance.cpp)
-add_library(hexcp_symmetry STATIC ${HEXCP_SYMMETRY_PLAIN})
+# geometry/: placement, element quality, untangling; Eigen is private to it.
+hexcp_folder_sources(HEXCP_GEOMETRY_SOURCES geometry)
+add_library(hexcp_geometry STATIC ${HEXCP_GEOMETRY_SOURCES})
+target_link_libraries(hexcp_geometry PUBLIC hexcp_mesh PRIVATE Eigen3::Eigen)
+
+# state/: the partial mesh the search builds and the space's one state of it.
+hexcp_folder_sources(HEXCP_STATE_SOURCES state)
+add_library(hexcp_state STATIC ${HEXCP_STATE_SOURCES})
+target_link_libraries(hexcp_state PUBLIC hexcp_mesh Gecode::kernel)
+
+# symmetry/: automorphisms, isomorphism, canonical codes and forms, the
+# dominance test (no Gecode): under the rules and the shelling engine.
+hexcp_folder_sources(HEXCP_SYMMETRY_SOURCES symmetry)
+add_library(hexcp_symmetry STATIC ${HEXCP_SYMMETRY_SOURCES})
 target_link_libraries(hexcp_symmetry PUBLIC hexcp_mesh)
 
-file(GLOB HEXCP_RULES_SOURCES CONFIGURE_DEPENDS propagators/*.cpp branchers/*.cpp symmetry/*.cpp)
-foreach(src IN LISTS HEXCP_SYMMETRY_PLAIN)
-  list(REMOVE_ITEM HEXCP_RULES_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-endforeach()
-add_library(hexcp_rules STATIC ${HEXCP_RULES_SOURCES})
-target_link_libraries(hexcp_rules PUBLIC hexcp_symmetry hexcp_mesh Gecode::minimodel Gecode::search Gecode::int)
-
 # Precompiled Gecode (and, below, Boost and doctest) headers: parsing them is
-# most of a translation unit's compile time here (1.6-3.3 s each, measured).
+# most of a translation unit's compile time (docs/benchmarks/build.md).
 # -DHEXCP_PCH=OFF builds without: the sanitizer build of scripts/run-tests.sh
 # does, so that a file that does not include what it uses fails there.
 option(HEXCP_PCH "Precompile the Gecode, Boost and doctest headers" ON)
@@ -89,19 +99,28 @@ function(hexcp_precompile target)
                               <memory> <string> <vector> ${ARGN})
   endif()
 endfunction()
-hexcp_precompile(hexcp_rules)
+
+hexcp_folder_sources(HEXCP_PROPAGATORS_SOURCES propagators)
+add_library(hexcp_propagators STATIC ${HEXCP_PROPAGATORS_SOURCES})
+target_link_libraries(hexcp_propagators PUBLIC hexcp_state hexcp_symmetry Gecode::minimodel Gecode::int)
+hexcp_precompile(hexcp_propagators)
+
+hexcp_folder_sources(HEXCP_BRANCHERS_SOURCES branchers)
+add_library(hexcp_branchers STATIC ${HEXCP_BRANCHERS_SOURCES})
+target_link_libraries(hexcp_branchers PUBLIC hexcp_propagators hexcp_symmetry)
+hexcp_precompile(hexcp_branchers)
 
 # shelling/: the Chapter 5 engine (quad flips, shelling search, table of
 # small shellable boundaries), beside model/: mesh/ and symmetry/ only.
-file(GLOB HEXCP_SHELLING_SOURCES CONFIGURE_DEPENDS shelling/*.cpp)
+hexcp_folder_sources(HEXCP_SHELLING_SOURCES shelling)
 add_library(hexcp_shelling STATIC ${HEXCP_SHELLING_SOURCES})
 target_link_libraries(hexcp_shelling PUBLIC hexcp_symmetry hexcp_mesh)
 
-file(GLOB HEXCP_MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
+hexcp_folder_sources(HEXCP_MODEL_SOURCES model)
 add_library(hexcp_model STATIC ${HEXCP_MODEL_SOURCES})
-target_link_libraries(hexcp_model PUBLIC hexcp_rules)
+target_link_libraries(hexcp_model PUBLIC hexcp_branchers hexcp_propagators)
 # (no precompiled headers: with them g++ 12 warns -Warray-bounds, falsely,
-# on the string literals of RuleSet::names; one file, little to gain)
+# on the string literals of the rule names; one file, little to gain)
 
 # MPI (Debian: libboost-mpi-dev, openmpi-bin) runs the decomposed search over
 # several processes (hexcp search --mpi); without it the build still works
@@ -145,7 +164,7 @@ target_link_libraries(hexcp_gecode_par PUBLIC Gecode::search Gecode::kernel)
 add_executable(gecode_par_race bench/gecode_par_race.cpp)
 target_link_libraries(gecode_par_race PRIVATE hexcp_gecode_par Gecode::minimodel Gecode::int)
 
-file(GLOB HEXCP_SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
+hexcp_folder_sources(HEXCP_SEARCH_SOURCES search)
 list(REMOVE_ITEM HEXCP_SEARCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_search.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/search/mpi_none.cpp)
 if(HEXCP_HAVE_MPI)
@@ -160,12 +179,18 @@ if(HEXCP_HAVE_MPI)
   target_link_libraries(hexcp_search PRIVATE Boost::mpi MPI::MPI_CXX)
 endif()
 
+# simplify/: cavity remeshing (thesis 4.2), an application of the search.
+hexcp_folder_sources(HEXCP_SIMPLIFY_SOURCES simplify)
+add_library(hexcp_simplify STATIC ${HEXCP_SIMPLIFY_SOURCES})
+target_link_libraries(hexcp_simplify PUBLIC hexcp_search)
+hexcp_precompile(hexcp_simplify)
+
 # The command: its parts are a library (the fuzz test calls the job reader),
 # main.cpp the program.
-file(GLOB HEXCP_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+hexcp_folder_sources(HEXCP_APP_SOURCES app)
 list(REMOVE_ITEM HEXCP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(hexcp_app STATIC ${HEXCP_APP_SOURCES})
-target_link_libraries(hexcp_app PUBLIC hexcp_search hexcp_shelling Boost::program_options)
+target_link_libraries(hexcp_app PUBLIC hexcp_simplify hexcp_search hexcp_shelling hexcp_geometry Boost::program_options)
 target_compile_definitions(hexcp_app PUBLIC HEXCP_VERSION="${PROJECT_VERSION}")
 hexcp_precompile(hexcp_app <boost/program_options.hpp>)
 add_executable(hexcp app/main.cpp)

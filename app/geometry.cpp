@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "mesh/placement.hpp"
+#include "geometry/placement.hpp"
 
 namespace hexcp::app {
 

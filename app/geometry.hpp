@@ -3,9 +3,9 @@
 // solutions (`search`, `bound`).
 //
 // A solution is written with Laplacian coordinates for its interior
-// vertices (mesh/placement.hpp), or, with --untangle, with the coordinates
-// mesh/untangle.hpp finds. Either way its quality (scaled Jacobian as VTK
-// measures it, mesh/quality.hpp) is reported on its line and tallied for
+// vertices (geometry/placement.hpp), or, with --untangle, with the coordinates
+// geometry/untangle.hpp finds. Either way its quality (scaled Jacobian as VTK
+// measures it, geometry/quality.hpp) is reported on its line and tallied for
 // the run's summary ("quality" in --json).
 #pragma once
 
@@ -15,8 +15,8 @@
 #include "app/json.hpp"
 #include "app/options.hpp"
 #include "mesh/quad_mesh.hpp"
-#include "mesh/quality.hpp"
-#include "mesh/untangle.hpp"
+#include "geometry/quality.hpp"
+#include "geometry/untangle.hpp"
 
 namespace hexcp::app {
 

@@ -15,7 +15,7 @@
 #include "app/shelling_common.hpp"
 #include "mesh/error.hpp"
 #include "mesh/io.hpp"
-#include "search/cavity_simplify.hpp"
+#include "simplify/cavity_simplify.hpp"
 #include "shelling/mesh_search.hpp"
 #include "shelling/shell_search.hpp"
 

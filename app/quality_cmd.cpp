@@ -1,6 +1,6 @@
 // hexcp — the command: quality. The scaled Jacobian of every hexahedron of
 // a mesh file, as VTK's vtkMeshQuality and Verdict compute it
-// (mesh/quality.hpp).
+// (geometry/quality.hpp).
 #include <iostream>
 
 #include "app/commands.hpp"

@@ -5,7 +5,7 @@
 
 #include "mesh/ball_test.hpp"
 #include "mesh/io.hpp"
-#include "mesh/placement.hpp"
+#include "geometry/placement.hpp"
 
 namespace hexcp::app {
 

@@ -1,6 +1,6 @@
 // hexcp — the command: untangle. Coordinates for the interior vertices of a
 // combinatorial mesh that make every hexahedron valid, the boundary fixed
-// (mesh/untangle.hpp). The output is written only if every hexahedron is
+// (geometry/untangle.hpp). The output is written only if every hexahedron is
 // valid; otherwise the command says why and exits 1.
 #include <iomanip>
 #include <iostream>

@@ -1,8 +1,8 @@
 // hexcp — branchers: FrontBrancher.
 #include "branchers/front_brancher.hpp"
 
-#include "mesh/glue_candidates.hpp"
-#include "symmetry/interior_precedence.hpp"
+#include "state/glue_candidates.hpp"
+#include "propagators/interior_precedence.hpp"
 
 using namespace Gecode;
 
@@ -114,7 +114,7 @@ class FrontBrancher : public Brancher {
   }
 
   const Choice* vertex_choice() const {
-    sym::FreshLabels fresh(mesh().labels_used());
+    prop::FreshLabels fresh(mesh().labels_used());
     for (const auto& v : x_)
       if (v.assigned()) fresh.use(v.val());
     const int pos = opt_.vertex_order->select(x_);

@@ -4,7 +4,7 @@
 // Hexahedra are built one at a time, and only the one under construction is
 // variables. When there is none, or it is complete, the brancher
 //  - folds the complete hexahedron into the space's partial-mesh state
-//    (propagators/mesh_state.hpp): its faces close or open front quads;
+//    (state/mesh_state.hpp): its faces close or open front quads;
 //  - if the front is empty, reports the mesh to the SolutionSink and fails
 //    the node (a one-alternative solution choice), so that parallel workers
 //    never pause on a solution;
@@ -16,7 +16,7 @@
 // Otherwise it branches on a free vertex (the VertexOrder picks which), one
 // alternative per candidate label, in the ValueOrder's order; with built-in
 // precedence the candidates are the labels already used and only the next
-// fresh one (symmetry/interior_precedence.hpp).
+// fresh one (propagators/interior_precedence.hpp).
 //
 // The brancher only branches: every pruning, the hexahedron limit and the
 // front bound included, is a rule (propagators/). Its choices hold what

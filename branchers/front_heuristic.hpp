@@ -3,7 +3,7 @@
 // Any choice is complete: every quad of the front is covered by exactly one
 // hexahedron of every completion, so gluing the next hexahedron to any one
 // of them misses nothing. A heuristic must be a function of the partial mesh
-// alone (the front, the relations, the labels used; mesh/partial_mesh.hpp),
+// alone (the front, the relations, the labels used; state/partial_mesh.hpp),
 // so that every mesh is built in exactly one order. Adding one: a class in
 // front_heuristic.cpp and one line in front_heuristics().
 #pragma once
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/glue_candidates.hpp"
-#include "mesh/partial_mesh.hpp"
+#include "state/glue_candidates.hpp"
+#include "state/partial_mesh.hpp"
 
 namespace hexcp::branch {
 
@@ -21,7 +21,7 @@ struct FrontState {
   const PartialMesh& mesh;  ///< its front() records, oldest first (open or closed)
   /// If not null (needs_scores()): for each open front record, the
   /// candidate counts of the free vertices of a hexahedron glued to it
-  /// (mesh/glue_candidates.hpp: the fewest, and their product).
+  /// (state/glue_candidates.hpp: the fewest, and their product).
   const GlueScore* scores = nullptr;
 };
 

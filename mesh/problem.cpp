@@ -41,6 +41,11 @@ Problem::Problem(QuadMesh boundary, Limits limits, bool tight_labels)
   }
 }
 
+Problem::Problem(QuadMesh boundary, Limits limits, const OutsidePairs& outside)
+    : Problem(std::move(boundary), limits) {
+  relate_outside(outside);
+}
+
 void Problem::set_universe(bool tight_labels) {
   const std::string src = where(boundary_.source(), 0);
   if (limits_.max_hexes < 0 || limits_.max_interior_vertices < 0)
@@ -70,7 +75,7 @@ void Problem::set_universe(bool tight_labels) {
   w_ = bits::words_for(n_);
 }
 
-void Problem::relate_outside(const std::vector<std::array<int, 3>>& pairs) {
+void Problem::relate_outside(const OutsidePairs& pairs) {
   for (const auto& [u, w, kind] : pairs) {
     if (u < 0 || w < 0 || u >= nb_ || w >= nb_ || u == w || kind < 0 || kind > 2)
       throw std::invalid_argument("relate_outside: not a pair of boundary labels and a kind 0..2");

@@ -33,6 +33,18 @@ class Problem {
   /// pair bound of nb + V): the plain universe, for testing the bounds.
   Problem(QuadMesh boundary, Limits limits, bool tight_labels = true);
 
+  /// Pairs of boundary labels that hexahedra outside the boundary relate
+  /// (the rest of a mesh around a cavity: simplify/cavity_simplify.hpp), as
+  /// (u, w, kind) with kind 0 an edge, 1 a quad diagonal, 2 an interior
+  /// diagonal.
+  using OutsidePairs = std::vector<std::array<int, 3>>;
+  /// The boundary with the context of a cavity: the outside pairs are set in
+  /// the rows below like the boundary's own (an interior diagonal in both),
+  /// so the model's rules keep new hexahedra compatible with them (thesis
+  /// 4.2.2). Throws std::invalid_argument for a pair that is not two
+  /// distinct boundary labels with a kind 0..2.
+  Problem(QuadMesh boundary, Limits limits, const OutsidePairs& outside);
+
   const QuadMesh& boundary() const { return boundary_; }
   Limits limits() const { return limits_; }
   int nb() const { return nb_; }       ///< boundary vertices
@@ -61,14 +73,6 @@ class Problem {
   const bits::Word* boundary_edges() const { return bedge_.data(); }
   const bits::Word* boundary_diagonals() const { return bdiag_.data(); }
 
-  /// Pairs of boundary labels that hexahedra outside the boundary relate
-  /// (the rest of a mesh around a cavity: search/cavity_simplify.hpp), as
-  /// (u, w, kind) with kind 0 an edge, 1 a quad diagonal, 2 an interior
-  /// diagonal: set in the rows above like the boundary's own (an interior
-  /// diagonal in both), so the model's rules keep new hexahedra compatible
-  /// with them (thesis 4.2.2). Call before any search.
-  void relate_outside(const std::vector<std::array<int, 3>>& pairs);
-
   /// Reasons why no valid mesh can exist that are visible on the boundary
   /// alone (two quads with the same diagonal, a diagonal that is also an
   /// edge, an odd number of quads on a sphere component). Empty if none.
@@ -77,6 +81,7 @@ class Problem {
  private:
   void set_universe(bool tight_labels);
   void set_boundary_rows();
+  void relate_outside(const OutsidePairs& pairs);
 
   QuadMesh boundary_;
   Limits limits_;

@@ -18,8 +18,8 @@
 #include "propagators/front_vertex_bound.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
-#include "symmetry/boundary_lex_leader.hpp"
-#include "symmetry/interior_precedence.hpp"
+#include "propagators/boundary_lex_leader.hpp"
+#include "propagators/interior_precedence.hpp"
 #include "symmetry/sibling_dominance.hpp"
 
 using namespace Gecode;
@@ -93,11 +93,11 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
     if (r_.manifold) GECODE_ES_FAIL(Manifold::post(home, x, s, k));
     if (r_.bipartite) GECODE_ES_FAIL(Bipartite::post(home, x, s, k));
     if (r_.homology) GECODE_ES_FAIL(Z2Homology::post(home, x, s, k));
-    if (r_.precedence == Precedence::Propagator) GECODE_ES_FAIL(sym::InteriorPrecedence::post(home, x, s, k));
-    if (r_.precedence == Precedence::Gecode) sym::post_gecode_precedence(home, x, s);
+    if (r_.precedence == Precedence::Propagator) GECODE_ES_FAIL(prop::InteriorPrecedence::post(home, x, s, k));
+    if (r_.precedence == Precedence::Gecode) prop::post_gecode_precedence(home, x, s);
     if (r_.forbidden_edges) GECODE_ES_FAIL(ForbiddenEdges::post(home, x, s, k, forbidden_));
     if (symmetry_ && symmetry_->order() > 1)
-      GECODE_ES_FAIL(sym::BoundaryLexLeader::post(home, x, s, k, symmetry_.get()));
+      GECODE_ES_FAIL(prop::BoundaryLexLeader::post(home, x, s, k, symmetry_.get()));
   }
 
   const Problem& pb_;

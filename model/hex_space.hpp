@@ -1,7 +1,7 @@
 // hexcp — model: the Gecode space that enumerates the combinatorial
 // hexahedral meshes of a boundary (thesis, Chapter 4.1).
 //
-// The space holds one partial-mesh state (propagators/mesh_state.hpp: the
+// The space holds one partial-mesh state (state/mesh_state.hpp: the
 // boundary and the hexahedra committed so far, with everything the rules
 // read) and the front brancher (branchers/front_brancher.hpp). Only the
 // hexahedron under construction is variables: 8 vertex labels in VTK order,
@@ -25,14 +25,14 @@ namespace hexcp {
 /// A rule's switch: on, off, or decided from the boundary (see docs/model.md).
 enum class Switch { Auto, On, Off };
 
-/// How interior labels are kept in order (symmetry/interior_precedence.hpp).
+/// How interior labels are kept in order (propagators/interior_precedence.hpp).
 enum class Precedence { Builtin, Propagator, Gecode, None };
 
 /// Which symmetry of the boundary is broken: none (every mesh of a class is
 /// found), or the boundary's automorphisms, by dominance against the
 /// explored siblings of the path (Boundary: symmetry/sibling_dominance.hpp)
 /// or by the earlier lex-leader rule on the boundary layer (LexLeader:
-/// symmetry/boundary_lex_leader.hpp; kept to compare). Either keeps at least
+/// propagators/boundary_lex_leader.hpp; kept to compare). Either keeps at least
 /// one mesh per class; the search's class filter keeps one.
 enum class Symmetry { None, Boundary, LexLeader };
 

@@ -5,7 +5,7 @@
 // 1999]"): the vertex graph of the mesh has a 2-colouring, and within each
 // hexahedron the colours follow the cube's, cube::colour (v0, v2, v5, v7
 // against v1, v3, v4, v6). The colour classes of the partial mesh
-// (mesh/colour_classes.hpp: one per boundary component at the start, merged
+// (state/colour_classes.hpp: one per boundary component at the start, merged
 // by hexahedra) fix the relative colours of the labels used so far. As soon
 // as a vertex of the hexahedron under construction is fixed to a label of
 // class c, every other position loses the labels of c whose colour is not

@@ -1,7 +1,7 @@
 // hexcp — propagators: EdgeDiagonalDisjoint.
 #include "propagators/edge_diagonal_disjoint.hpp"
 
-#include "mesh/glue_candidates.hpp"
+#include "state/glue_candidates.hpp"
 #include "propagators/bit_ranges.hpp"
 
 using namespace Gecode;

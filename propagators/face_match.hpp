@@ -4,7 +4,7 @@
 // oriented"): each face of the hexahedron under construction is either a new
 // quad or a quad of the front (a boundary quad not yet covered, or a face of
 // exactly one committed hexahedron), and then it is that quad with the
-// orientation the front wants (mesh/front.hpp). So:
+// orientation the front wants (state/front.hpp). So:
 //  - a face diagonal (a, c) that is the diagonal of an open quad q makes the
 //    face q: its two other vertices are q's, in q's wanted order;
 //  - a face diagonal that is the diagonal of a closed quad fails (a quad lies

@@ -14,7 +14,7 @@
 // when a diagonal is fixed on no quad diagonal. With n faces known new, the
 // node fails when 6 - n < c_min; when 6 - n = c_min every face not yet known
 // must close: the free end w of a face diagonal whose other end is fixed at a
-// must then be an open-quad partner of a (w in O(a), mesh/front.hpp). At the
+// must then be an open-quad partner of a (w in O(a), state/front.hpp). At the
 // last hexahedron this forces every vertex onto the front: no fresh label.
 //
 // Sound for every domain: both are counts of quads, whatever the topology.

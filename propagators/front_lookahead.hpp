@@ -2,7 +2,7 @@
 //
 // Rule (ours): every quad of the front must be covered by a hexahedron of
 // any completion; if one free vertex of a hexahedron glued to some front
-// quad has no candidate left by the pair relations (mesh/glue_candidates.hpp:
+// quad has no candidate left by the pair relations (state/glue_candidates.hpp:
 // the labels used so far and the next fresh one, minus those the relations
 // rule out), the partial mesh cannot be completed. Checked once per
 // hexahedron, when it is posted, on the front quads other than the one it is

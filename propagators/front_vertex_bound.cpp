@@ -1,7 +1,7 @@
 // hexcp — propagators: FrontVertexBound.
 #include "propagators/front_vertex_bound.hpp"
 
-#include "mesh/front_corners.hpp"
+#include "state/front_corners.hpp"
 
 using namespace Gecode;
 

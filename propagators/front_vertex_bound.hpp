@@ -46,15 +46,15 @@
 
 #include <gecode/kernel.hh>
 
-#include "mesh/front.hpp"
-#include "propagators/mesh_state.hpp"
+#include "state/front.hpp"
+#include "state/mesh_state.hpp"
 
 namespace hexcp::prop {
 
 class FrontVertexBound {
  public:
   /// The fewest hexahedra that can close the front: ceil(sum need / 8)
-  /// over labels 0..labels-1 (need: mesh/front_corners.hpp), computed from
+  /// over labels 0..labels-1 (need: state/front_corners.hpp), computed from
   /// scratch (the rule reads the state's running sum, MeshState::front_need).
   static long least_hexes(const Front& front, int labels);
   /// Fails if hexahedra hex..slots-1 cannot close the front of s.

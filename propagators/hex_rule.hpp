@@ -5,7 +5,7 @@
 // order, created by the front brancher when it glues the hexahedron to a
 // front quad (v0..v3 are then fixed to the quad's labels) and given to each
 // rule the model posts for it (model/hex_space.hpp). Committed hexahedra are
-// data in the space's partial-mesh state (propagators/mesh_state.hpp), which
+// data in the space's partial-mesh state (state/mesh_state.hpp), which
 // every rule reads through its handle. A HexRule holds the 8 views, the
 // handle and the hexahedron's index k; `filter` prunes the views from the
 // state and the fixed views. When all 8 are fixed, `check_complete` may test
@@ -28,7 +28,7 @@
 
 #include <gecode/int.hh>
 
-#include "propagators/mesh_state.hpp"
+#include "state/mesh_state.hpp"
 
 namespace hexcp::prop {
 

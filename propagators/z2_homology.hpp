@@ -10,7 +10,7 @@
 // quads can never be completed into a mesh.
 //
 // The 2-cycle basis is part of the space's partial-mesh state
-// (mesh/z2_cycles.hpp); the brancher adds the new quads of each complete
+// (state/z2_cycles.hpp); the brancher adds the new quads of each complete
 // hexahedron to it. This rule checks earlier: whenever a face of the
 // hexahedron under construction has its 4 vertices fixed and is a new quad
 // (its diagonal is no open quad's), the fixed new faces of the hexahedron

@@ -1,7 +1,7 @@
 // hexcp — search: MeshClasses, one mesh per class of meshes equal up to a
 // boundary automorphism and the renaming of interior vertices.
 //
-// With the boundary's symmetry broken (symmetry/boundary_lex_leader.hpp)
+// With the boundary's symmetry broken (propagators/boundary_lex_leader.hpp)
 // the search finds at least one mesh of every class, sometimes more (ties
 // of the boundary layer). Each mesh found goes through `add`: its class form
 // (symmetry/mesh_class.hpp, the smallest over the group of a canonical

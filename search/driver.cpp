@@ -7,7 +7,7 @@
 #include "search/decompose.hpp"
 #include "search/decomposed.hpp"
 #include "search/engine_parts.hpp"
-#include "propagators/mesh_state.hpp"
+#include "state/mesh_state.hpp"
 #include "search/gecode_par/fixed_dfs.hpp"
 
 #include <chrono>

@@ -1,6 +1,6 @@
 // hexcp tests: one rule of the model alone on a hand-made partial mesh.
 //
-// RuleSpace holds a partial-mesh state (propagators/mesh_state.hpp) into
+// RuleSpace holds a partial-mesh state (state/mesh_state.hpp) into
 // which a test folds hexahedra, then glues the hexahedron under
 // construction to a front quad and posts a single rule on it, as the model
 // would (model/hex_space.cpp): the free vertices range over every label of
@@ -13,7 +13,7 @@
 
 #include <gecode/int.hh>
 
-#include "propagators/mesh_state.hpp"
+#include "state/mesh_state.hpp"
 #include "propagators/bit_ranges.hpp"
 
 namespace hexcp::test {

@@ -1,4 +1,4 @@
-// hexcp tests: simplifying a mesh by remeshing cavities (search/cavity_simplify.hpp,
+// hexcp tests: simplifying a mesh by remeshing cavities (simplify/cavity_simplify.hpp,
 // thesis 4.2) and the outside relations the cavity's search starts from.
 #include <doctest/doctest.h>
 
@@ -6,7 +6,7 @@
 
 #include "mesh/ball_test.hpp"
 #include "mesh/hex_mesh.hpp"
-#include "search/cavity_simplify.hpp"
+#include "simplify/cavity_simplify.hpp"
 #include "search_util.hpp"
 
 using namespace hexcp;
@@ -107,14 +107,13 @@ TEST_CASE("simplify: the outside relations make the model refuse what the outsid
   // interior diagonal (v0, v6) declared a quad diagonal of an outside
   // hexahedron leaves no mesh (a pair is in one relation at most).
   const QuadMesh cube = boundary("cube.mesh");
-  Problem pb(cube, Limits{1, 0});
   const Quad q = cube.quads()[0];
-  pb.relate_outside({{q[0], q[1], 0}});  // an edge again: allowed
+  const Problem pb(cube, Limits{1, 0}, {{q[0], q[1], 0}});  // an edge again: allowed
   CHECK(search(pb).meshes.size() == 1);
-  Problem clash(cube, Limits{1, 0});
   const Hex h = search(Problem(cube, Limits{1, 0})).meshes[0][0];
-  clash.relate_outside({{h[0], h[6], 1}});  // the hexahedron's interior diagonal, a quad diagonal outside
+  // the hexahedron's interior diagonal, a quad diagonal outside
+  const Problem clash(cube, Limits{1, 0}, {{h[0], h[6], 1}});
   CHECK(search(clash).meshes.empty());
-  CHECK_THROWS_AS(clash.relate_outside({{0, 99, 0}}), std::invalid_argument);
-  CHECK_THROWS_AS(clash.relate_outside({{0, 1, 3}}), std::invalid_argument);
+  CHECK_THROWS_AS(Problem(cube, Limits{1, 0}, {{0, 99, 0}}), std::invalid_argument);
+  CHECK_THROWS_AS(Problem(cube, Limits{1, 0}, {{0, 1, 3}}), std::invalid_argument);
 }

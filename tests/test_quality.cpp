@@ -1,10 +1,10 @@
-// hexcp tests: the scaled Jacobian (mesh/quality.hpp) on hand-computed
+// hexcp tests: the scaled Jacobian (geometry/quality.hpp) on hand-computed
 // hexahedra, and one value computed by VTK 9.1's vtkMeshQuality.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
-#include "mesh/quality.hpp"
+#include "geometry/quality.hpp"
 
 using namespace hexcp;
 

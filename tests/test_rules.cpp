@@ -21,7 +21,7 @@
 #include <random>
 #include <string>
 
-#include "mesh/glue_candidates.hpp"
+#include "state/glue_candidates.hpp"
 #include "mesh/hex_pattern.hpp"
 #include "mesh/topology.hpp"
 #include "oracle.hpp"

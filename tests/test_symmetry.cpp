@@ -1,5 +1,5 @@
 // hexcp tests: the boundary's symmetry broken in the exhaustive search, by
-// the lex-leader rule (symmetry/boundary_lex_leader.hpp) and by dominance
+// the lex-leader rule (propagators/boundary_lex_leader.hpp) and by dominance
 // against explored siblings (symmetry/sibling_dominance.hpp), with the
 // class filter (search/classes.hpp): every class of meshes is found once,
 // the orbit sizes add up to the plain count, whatever the heuristic or the

@@ -1,4 +1,4 @@
-// hexcp tests: untangling (mesh/untangle.hpp): the energy's derivatives,
+// hexcp tests: untangling (geometry/untangle.hpp): the energy's derivatives,
 // tangled starts made valid, the meshes `search` finds for the bundled
 // blocks, and meshes with no valid placement reported as such.
 #include <doctest/doctest.h>
@@ -6,7 +6,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "mesh/untangle.hpp"
+#include "geometry/untangle.hpp"
+#include "geometry/untangle_energy.hpp"
 #include "search_util.hpp"
 
 using namespace hexcp;

@@ -7,10 +7,10 @@
 //    order of first use), and for each label plus the next few fresh ones
 //    its rows of the pair relations E, D_Q, D_H (mesh/pair_relations.hpp);
 //  - the front: the open quads with their wanted cycles, and the rows O of
-//    open-quad diagonal partners (mesh/front.hpp);
+//    open-quad diagonal partners (state/front.hpp);
 //  - the committed hexahedra, 8 labels each;
-//  - if kept, the colour classes (mesh/colour_classes.hpp) and the Z2
-//    2-cycle basis (mesh/z2_cycles.hpp).
+//  - if kept, the colour classes (state/colour_classes.hpp) and the Z2
+//    2-cycle basis (state/z2_cycles.hpp).
 // add_hex() folds a complete hexahedron in. A copy (copy_from) takes only
 // what is used plus room for one more hexahedron, from an Arena: in the
 // model that is the Gecode space's memory, so that one state is copied per
@@ -25,12 +25,12 @@
 
 #include <cstdint>
 
-#include "mesh/arena.hpp"
-#include "mesh/colour_classes.hpp"
-#include "mesh/front.hpp"
+#include "state/arena.hpp"
+#include "state/colour_classes.hpp"
+#include "state/front.hpp"
 #include "mesh/pair_relations.hpp"
 #include "mesh/problem.hpp"
-#include "mesh/z2_cycles.hpp"
+#include "state/z2_cycles.hpp"
 
 namespace hexcp {
 
@@ -41,7 +41,7 @@ class PartialMesh {
     bool cycles = false;      ///< keep the 2-cycle basis (Z2Homology)
     bool precedence = true;   ///< interior labels are used in order
     /// The corners' needs are kept from the root (FrontVertexBound; read by
-    /// the space's state, propagators/mesh_state.hpp, not by PartialMesh).
+    /// the space's state, state/mesh_state.hpp, not by PartialMesh).
     bool needs = false;
   };
 

@@ -30,7 +30,7 @@
 
 #include "propagators/hex_rule.hpp"
 
-namespace hexcp::sym {
+namespace hexcp::prop {
 
 using prop::HexRule;
 using prop::HexVars;
@@ -71,4 +71,4 @@ class InteriorPrecedence : public HexRule {
 /// the label universe).
 void post_gecode_precedence(Gecode::Home home, const HexVars& x, const MeshStateHandle& s);
 
-}  // namespace hexcp::sym
+}  // namespace hexcp::prop

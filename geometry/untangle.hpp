@@ -1,6 +1,6 @@
 // hexcp — mesh core: untangling, coordinates for the interior vertices of a
 // combinatorial mesh that make every hexahedron valid (a positive scaled
-// Jacobian at the 9 points where VTK measures it: mesh/quality.hpp), the
+// Jacobian at the 9 points where VTK measures it: geometry/quality.hpp), the
 // boundary vertices fixed bit for bit.
 //
 // Method: the regularised barrier of Garanzha, Kaporin, Kudryavtseva,
@@ -32,7 +32,7 @@
 // (`boundary_bound`), and if it is not positive the mesh has no valid
 // placement with this boundary, which is said at once.
 //
-// Start: the Laplacian placement (mesh/placement.hpp) unless given. The
+// Start: the Laplacian placement (geometry/placement.hpp) unless given. The
 // result is the valid placement with the highest minimum scaled Jacobian
 // seen (checked with mesh_quality after every step), or, if none was
 // valid, the last one.
@@ -41,9 +41,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "mesh/quality.hpp"
+#include "geometry/quality.hpp"
 #include "mesh/types.hpp"
 
 namespace hexcp {
@@ -76,18 +74,5 @@ struct UntangleResult {
 UntangleResult untangle(const std::vector<Vec3>& boundary, const std::vector<Hex>& hexes,
                         int num_vertices, const UntangleOptions& options = {},
                         const std::vector<Vec3>* start = nullptr);
-
-namespace untangle_detail {
-
-/// chi(D, eps) without cancellation for D << 0.
-double chi(double d, double eps);
-
-/// f(J) above; with `gradient` and `hessian` (not projected) with respect
-/// to J's entries, column by column.
-double frame_energy(const Eigen::Matrix3d& j, double eps, double theta,
-                    Eigen::Matrix<double, 9, 1>* gradient = nullptr,
-                    Eigen::Matrix<double, 9, 9>* hessian = nullptr);
-
-}  // namespace untangle_detail
 
 }  // namespace hexcp

@@ -1,12 +1,12 @@
 // hexcp — symmetry: BoundaryLexLeader.
-#include "symmetry/boundary_lex_leader.hpp"
+#include "propagators/boundary_lex_leader.hpp"
 
 using namespace Gecode;
 
-namespace hexcp::sym {
+namespace hexcp::prop {
 
 ExecStatus BoundaryLexLeader::post(Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
-                                   const BoundarySymmetry* sym) {
+                                   const sym::BoundarySymmetry* sym) {
   (void)new (home) BoundaryLexLeader(home, x, s, hex, sym);
   return ES_OK;
 }
@@ -21,4 +21,4 @@ ExecStatus BoundaryLexLeader::check_complete(Space&) {
   return sym_->lex_leader(all) ? ES_OK : ES_FAILED;
 }
 
-}  // namespace hexcp::sym
+}  // namespace hexcp::prop

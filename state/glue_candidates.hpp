@@ -19,7 +19,7 @@
 
 #include <array>
 
-#include "mesh/partial_mesh.hpp"
+#include "state/partial_mesh.hpp"
 
 namespace hexcp {
 

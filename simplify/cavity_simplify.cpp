@@ -1,5 +1,5 @@
 // hexcp — search: simplifying a mesh by remeshing cavities (thesis 4.2).
-#include "search/cavity_simplify.hpp"
+#include "simplify/cavity_simplify.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -142,14 +142,13 @@ std::vector<Hex> remeshed(const QuadMesh& boundary, const std::vector<Hex>& hexe
                           const std::vector<int>& cavity, const CavitySurface& s, const QuadMesh& sphere,
                           const SimplifyOptions& opt, int* out_nv) {
   const int fewer = static_cast<int>(cavity.size()) - 1;
-  Problem pb(sphere, Limits{fewer, 4 * fewer});
   std::vector<char> in(hexes.size(), 0);
   for (int k : cavity) in[k] = 1;
   std::vector<Hex> outside;
   for (std::size_t k = 0; k < hexes.size(); ++k)
     if (!in[k]) outside.push_back(hexes[k]);
   const int nloc = sphere.num_vertices();
-  pb.relate_outside(outside_pairs(outside, s));
+  const Problem pb(sphere, Limits{fewer, 4 * fewer}, outside_pairs(outside, s));
   const ModelOptions mo;
   SearchOptions so;
   so.threads = 1;

@@ -1,5 +1,5 @@
 // hexcp — symmetry: value precedence over the interior labels.
-#include "symmetry/interior_precedence.hpp"
+#include "propagators/interior_precedence.hpp"
 
 #include <algorithm>
 
@@ -7,7 +7,7 @@
 
 using namespace Gecode;
 
-namespace hexcp::sym {
+namespace hexcp::prop {
 
 namespace {
 
@@ -71,4 +71,4 @@ void post_gecode_precedence(Home home, const HexVars& x, const MeshStateHandle& 
   precede(home, IntVarArgs{x[4], x[5], x[6], x[7]}, c);
 }
 
-}  // namespace hexcp::sym
+}  // namespace hexcp::prop

@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-#include "mesh/arena.hpp"
+#include "state/arena.hpp"
 #include "mesh/pair_bits.hpp"
 #include "mesh/quad_mesh.hpp"
 #include "mesh/types.hpp"

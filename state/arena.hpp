@@ -1,6 +1,6 @@
 // hexcp — mesh core: where the arrays of a search state live.
 //
-// The state of a partial mesh (mesh/partial_mesh.hpp) is copied with every
+// The state of a partial mesh (state/partial_mesh.hpp) is copied with every
 // Gecode space, so its arrays are allocated in the space's own memory (a
 // bump allocator, freed with the space); the mesh core itself knows nothing
 // of Gecode and asks an Arena for memory. HeapArena is the plain-C++ one

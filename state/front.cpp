@@ -1,5 +1,5 @@
 // hexcp — mesh core: the front of a partial mesh.
-#include "mesh/front.hpp"
+#include "state/front.hpp"
 
 namespace hexcp {
 

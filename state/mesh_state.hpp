@@ -1,7 +1,7 @@
 // hexcp — propagators: MeshState, the one partial-mesh state of a space.
 //
 // A Gecode local object (LocalObject) holding the PartialMesh of the space
-// (mesh/partial_mesh.hpp): the boundary and the committed hexahedra, with
+// (state/partial_mesh.hpp): the boundary and the committed hexahedra, with
 // the relations, the front, the colour classes and the 2-cycle basis. Every
 // rule of the model and the front brancher reach it through a
 // MeshStateHandle; Gecode copies it once per clone, at the first handle that
@@ -21,9 +21,9 @@
 
 #include <gecode/kernel.hh>
 
-#include "mesh/arena.hpp"
-#include "mesh/glue_candidates.hpp"
-#include "mesh/partial_mesh.hpp"
+#include "state/arena.hpp"
+#include "state/glue_candidates.hpp"
+#include "state/partial_mesh.hpp"
 #include "mesh/types.hpp"
 
 namespace hexcp::prop {
@@ -78,10 +78,10 @@ class MeshState : public Gecode::LocalObject {
 
   /// For each open front record, the fewest candidates among the four free
   /// vertices of a hexahedron glued to it, by the pair relations
-  /// (mesh/glue_candidates.hpp); computed once per state (copies keep them).
+  /// (state/glue_candidates.hpp); computed once per state (copies keep them).
   const GlueScore* front_scores(Gecode::Space& home);
   /// The sum over the front's labels of the hexahedra each still needs
-  /// (mesh/front_corners.hpp, for FrontVertexBound): computed at the root
+  /// (state/front_corners.hpp, for FrontVertexBound): computed at the root
   /// if the parts ask for it (PartialMesh::Parts::needs: the model asks
   /// where H is the limit), else at the first call (which every
   /// recomputation from an older copy repeats); then kept up to date by

@@ -1,5 +1,5 @@
 // hexcp — mesh core: the scaled Jacobian of hexahedra (Verdict's definition).
-#include "mesh/quality.hpp"
+#include "geometry/quality.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 // 16^3 / 6 pair checks.
 #pragma once
 
-#include "mesh/front.hpp"
+#include "state/front.hpp"
 
 namespace hexcp {
 

@@ -26,7 +26,7 @@
 
 #include <cstdint>
 
-#include "mesh/arena.hpp"
+#include "state/arena.hpp"
 #include "mesh/pair_bits.hpp"
 #include "mesh/types.hpp"
 

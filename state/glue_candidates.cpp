@@ -1,5 +1,5 @@
 // hexcp — mesh core: the free vertices of a hexahedron glued to a front quad.
-#include "mesh/glue_candidates.hpp"
+#include "state/glue_candidates.hpp"
 
 #include <algorithm>
 #include <bit>

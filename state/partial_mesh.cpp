@@ -1,5 +1,5 @@
 // hexcp — mesh core: the state of a partial mesh.
-#include "mesh/partial_mesh.hpp"
+#include "state/partial_mesh.hpp"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // hexcp — mesh core: the colour classes of a partial mesh.
-#include "mesh/colour_classes.hpp"
+#include "state/colour_classes.hpp"
 
 #include <bit>
 

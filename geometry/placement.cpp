@@ -1,5 +1,5 @@
 // hexcp — mesh core: Laplacian placement of interior vertices.
-#include "mesh/placement.hpp"
+#include "geometry/placement.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>

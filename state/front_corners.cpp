@@ -1,5 +1,5 @@
 // hexcp — mesh core: the hexahedra a front's labels still need.
-#include "mesh/front_corners.hpp"
+#include "state/front_corners.hpp"
 
 #include <bit>
 

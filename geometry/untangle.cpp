@@ -1,5 +1,6 @@
 // hexcp — mesh core: untangling by a regularised barrier and Newton's method.
-#include "mesh/untangle.hpp"
+#include "geometry/untangle.hpp"
+#include "geometry/untangle_energy.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +11,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
-#include "mesh/placement.hpp"
+#include "geometry/placement.hpp"
 
 namespace hexcp {
 

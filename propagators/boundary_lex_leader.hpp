@@ -21,13 +21,13 @@
 #include "propagators/hex_rule.hpp"
 #include "symmetry/boundary_symmetry.hpp"
 
-namespace hexcp::sym {
+namespace hexcp::prop {
 
 class BoundaryLexLeader : public prop::HexRule {
  protected:
-  const BoundarySymmetry* sym_;
+  const sym::BoundarySymmetry* sym_;
   BoundaryLexLeader(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
-                    const BoundarySymmetry* sym)
+                    const sym::BoundarySymmetry* sym)
       : HexRule(home, x, s, hex), sym_(sym) {}
   BoundaryLexLeader(Gecode::Space& home, BoundaryLexLeader& p) : HexRule(home, p), sym_(p.sym_) {}
   Gecode::ExecStatus filter(Gecode::Space&) override { return Gecode::ES_FIX; }
@@ -35,8 +35,8 @@ class BoundaryLexLeader : public prop::HexRule {
 
  public:
   static Gecode::ExecStatus post(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
-                                 const BoundarySymmetry* sym);
+                                 const sym::BoundarySymmetry* sym);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };
 
-}  // namespace hexcp::sym
+}  // namespace hexcp::prop

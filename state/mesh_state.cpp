@@ -1,11 +1,11 @@
 // hexcp — propagators: the partial-mesh state of a space.
-#include "propagators/mesh_state.hpp"
+#include "state/mesh_state.hpp"
 
 #include <algorithm>
 #include <atomic>
 
-#include "mesh/front_corners.hpp"
-#include "mesh/glue_candidates.hpp"
+#include "state/front_corners.hpp"
+#include "state/glue_candidates.hpp"
 
 namespace hexcp::prop {
 

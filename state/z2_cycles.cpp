@@ -1,5 +1,5 @@
 // hexcp — mesh core: the 2-cycles over Z2 of a partial mesh.
-#include "mesh/z2_cycles.hpp"
+#include "state/z2_cycles.hpp"
 
 #include <algorithm>
 #include <bit>
