@@ -217,7 +217,7 @@ Level BoundCommand::search_level(int level) {
                                   : Limits{level, vm_.count("max-interior-vertices")
                                                       ? max_interior_
                                                       : 8 * level};
-  const Problem pb(boundary_, lim, mo_.label_bound);
+  const Problem pb(boundary_, lim, mo_.label_bound());
   if (level == from_)
     for (auto& o : pb.obstructions())
       std::cerr << "hexcp bound: " << file_ << ": no mesh exists: " << o << "\n";

@@ -1,4 +1,5 @@
 // hexcp — the command: info, check and convert.
+#include <algorithm>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -47,69 +48,12 @@ std::string existence(const QuadMesh& m, bool* exists_known, bool* exists) {
 
 /// Whether a topological rule is posted by default, whether it is sound
 /// for the domain this surface bounds (-1: cannot tell), and why.
-struct RuleVerdict {
-  bool on = false;
-  int sound = -1;
-  std::string reason;
-};
-
-RuleVerdict bipartite_verdict(const QuadMesh& m, bool on) {
-  RuleVerdict v;
-  v.on = on;
-  if (m.bounds_balls()) {
-    v.sound = 1;
-    v.reason = "on by default: every mesh of a ball has a bipartite vertex graph (Eppstein 1999)";
-  } else if (!m.bipartite()) {
-    v.sound = 0;
-    v.reason = "off by default, and unsound here: the boundary's vertex graph is not bipartite, so "
-               "no mesh of this domain is, while meshes may exist (Erickson 2014 only asks the "
-               "null-homologous cycles of the boundary to be even); --bipartite would reject "
-               "every mesh";
-  } else {
-    v.sound = 1;
-    v.reason = "off by default (the domain is not a union of balls); sound with --bipartite: the "
-               "boundary is bipartite and every cycle of a mesh of a domain in R^3 is "
-               "Z2-homologous to a boundary cycle (as in a handlebody), so every cycle is even";
-  }
-  if (on && !m.bounds_balls()) v.reason = "on by request; " + v.reason;
-  return v;
-}
-
-RuleVerdict homology_verdict(const QuadMesh& m, bool on) {
-  RuleVerdict v;
-  v.on = on;
-  bool nested = false, unknown = false;
-  for (const auto& c : m.components()) {
-    if (c.nesting < 0) unknown = true;
-    if (c.nesting > 0) nested = true;
-  }
-  if (m.bounds_balls()) {
-    v.sound = 1;
-    v.reason = "on by default: in a mesh of a ball every 2-cycle of quads bounds a set of "
-               "hexahedra, so it has an even number of quads";
-  } else if (nested) {
-    v.sound = 0;
-    v.reason = "off by default, and unsound here: a component encloses another, so "
-               "H2(domain; Z2) != 0 (in a hollow ball the outer sphere is a 2-cycle that bounds "
-               "no hexahedra) and --homology could reject valid meshes";
-  } else if (unknown) {
-    v.reason = "off by default: the coordinates do not tell whether a component encloses "
-               "another; --homology is sound only if none does (then H2(domain; Z2) = 0)";
-  } else {
-    v.sound = 1;
-    v.reason = "off by default (the domain is not a union of balls); sound with --homology: no "
-               "component encloses another, so H2(domain; Z2) = 0 (as for handlebodies) and "
-               "every 2-cycle bounds";
-  }
-  if (on && !m.bounds_balls()) v.reason = "on by request; " + v.reason;
-  return v;
-}
-
 /// The surface's figures and verdicts, for `hexcp info`.
 struct SurfaceInfo {
   bool known = false, exists = false;
   std::string verdict;
-  RuleVerdict bipartite, homology;
+  /// The rules whose soundness depends on the boundary, with their verdicts.
+  std::vector<std::pair<const RuleDescriptor*, RuleVerdict>> rules;
   std::vector<int> genus, component_quads;
   std::vector<std::string> parity;
   // The automorphism group (symmetry/automorphisms.hpp); order 0: too large to list.
@@ -141,8 +85,8 @@ SurfaceInfo surface_info(const QuadMesh& m, const Problem& pb) {
   SurfaceInfo info;
   info.verdict = existence(m, &info.known, &info.exists);
   const RuleSet defaults = resolve_rules(pb, ModelOptions{});
-  info.bipartite = bipartite_verdict(m, defaults.bipartite);
-  info.homology = homology_verdict(m, defaults.homology);
+  for (const RuleDescriptor& r : rule_registry())
+    if (r.soundness) info.rules.emplace_back(&r, rule_verdict(r, m, defaults.has(r.name)));
   for (auto& c : m.components()) {
     info.genus.push_back(c.genus);
     info.component_quads.push_back(static_cast<int>(c.quads.size()));
@@ -175,12 +119,13 @@ void print_info_json(const std::string& file, const QuadMesh& m, const Problem& 
   if (info.known) j.boolean("mesh_exists", info.exists);
   else j.null("mesh_exists");
   j.str("existence", info.verdict).strs("obstructions", pb.obstructions());
-  j.boolean("bipartite_default", info.bipartite.on);
-  sound_json(j, "bipartite_sound", info.bipartite.sound);
-  j.str("bipartite_reason", info.bipartite.reason);
-  j.boolean("homology_default", info.homology.on);
-  sound_json(j, "homology_sound", info.homology.sound);
-  j.str("homology_reason", info.homology.reason);
+  for (const auto& [r, v] : info.rules) {
+    std::string key = r->flag;
+    std::replace(key.begin(), key.end(), '-', '_');
+    j.boolean(key + "_default", v.on);
+    sound_json(j, key + "_sound", v.sound);
+    j.str(key + "_reason", v.reason);
+  }
   j.num("automorphisms", info.group_order)
       .num("orientation_preserving", info.orientation_preserving)
       .num_lists("vertex_orbits", info.vertex_orbits)
@@ -228,9 +173,8 @@ void print_info_text(const std::string& file, const QuadMesh& m, const Problem& 
                     : "")
             << "\n  " << info.verdict << "\n";
   for (auto& o : pb.obstructions()) std::cout << "  no valid combinatorial mesh: " << o << "\n";
-  std::cout << "  search rules:\n"
-            << "    bipartite: " << info.bipartite.reason << "\n"
-            << "    z2-homology: " << info.homology.reason << "\n";
+  std::cout << "  search rules:\n";
+  for (const auto& [r, v] : info.rules) std::cout << "    " << r->name << ": " << v.reason << "\n";
   print_symmetry_text(info);
 }
 

@@ -228,7 +228,7 @@ int SearchCommand::validate() {
 int SearchCommand::load_problem() {
   try {
     QuadMesh b = QuadMesh::from_data(read_mesh(file_));
-    pb_ = std::make_unique<Problem>(std::move(b), Limits{max_hexes_, max_interior_}, mo_.label_bound);
+    pb_ = std::make_unique<Problem>(std::move(b), Limits{max_hexes_, max_interior_}, mo_.label_bound());
     (void)resolve_rules(*pb_, mo_);
   } catch (const InputError& e) {
     std::cerr << "hexcp search: " << e.what() << "\n";

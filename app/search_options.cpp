@@ -54,6 +54,44 @@ int InterruptGuard::status() {
   return g_interrupt.load() ? 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT) : 0;
 }
 
+namespace {
+
+/// One switch per switchable rule of the registry (model/rules.hpp): --no-FLAG
+/// for a rule on by default, --FLAG for one off by default, both for a rule
+/// decided by the boundary.
+void add_rule_switches(po::options_description& desc) {
+  for (const RuleDescriptor& r : rule_registry()) {
+    if (r.flag.empty()) continue;
+    if (r.by_default == RuleDefault::Balls) {
+      desc.add_options()(r.flag.c_str(), ("force " + r.help + " on (default: on iff the boundary bounds balls)").c_str());
+      desc.add_options()(("no-" + r.flag).c_str(), ("drop " + r.help).c_str());
+    } else if (r.by_default == RuleDefault::On) {
+      desc.add_options()(("no-" + r.flag).c_str(), r.help.c_str());
+    } else if (r.by_default == RuleDefault::Off) {
+      desc.add_options()(r.flag.c_str(), r.help.c_str());
+    }
+  }
+}
+
+/// The switches given on the command line; false (after a message) for a
+/// rule both forced on and dropped.
+bool read_rule_switches(const po::variables_map& vm, const std::string& cmd, ModelOptions* mo) {
+  for (const RuleDescriptor& r : rule_registry()) {
+    if (r.flag.empty()) continue;
+    const std::string off = "no-" + r.flag;
+    const bool has_on = r.by_default != RuleDefault::On && vm.count(r.flag);
+    const bool has_off = r.by_default != RuleDefault::Off && vm.count(off);
+    if (has_on && has_off) {
+      std::cerr << "hexcp " << cmd << ": --" << r.flag << " and --" << off << " contradict each other\n";
+      return false;
+    }
+    if (has_on || has_off) mo->set(r.name, has_on);
+  }
+  return true;
+}
+
+}  // namespace
+
 void add_rule_options(po::options_description& desc, const char* symmetry_default) {
   std::string known;
   for (auto* h : branch::front_heuristics()) {
@@ -72,28 +110,17 @@ void add_rule_options(po::options_description& desc, const char* symmetry_defaul
       "precedence", po::value<std::string>()->default_value("builtin"),
       "interior-label symmetry breaking: builtin (in the brancher)|propagator (InteriorPrecedence)|"
       "gecode (precede() per hexahedron)|none")(
-      "no-front-bound", "only the limit H: do not prune when the hexahedra left cannot close the front")(
-      "no-front-vertex-bound",
-      "do not prune when the hexahedra left cannot cover the front's vertices (ceil(d/c) each)")(
-      "no-front-lookahead", "do not fail when a front quad has a free vertex without candidates")(
-      "no-label-bound", "labels nb + V instead of nb + min(V, 4 (H - 1)) (to measure the bound)")(
-      "no-manifold", "allow pinched vertices and edges (meshes of pseudo-manifolds too)")(
       "symmetry", po::value<std::string>()->default_value(symmetry_default),
       "boundary: break the boundary's automorphisms (dominance against explored siblings), find each "
-      "class of meshes once (with its number of meshes); lex-leader: the same by the earlier lex-leader "
-      "rule on the boundary layer (to compare); none: find every mesh")(
+      "class of meshes once (with its number of meshes); lex-leader: the same by a lex-leader "
+      "rule on the boundary layer; none: find every mesh")(
       "full-dominance-test", "with --symmetry boundary: test every image of an explored sibling, not only "
                              "those through the newest hexahedron (the same nodes in a sequential search; "
                              "to measure the restriction)")(
-      "bipartite", "force the bipartite rule on (default: on iff the boundary bounds balls)")(
-      "no-bipartite", "drop the bipartite rule")(
-      "gecode-distinct", "distinct vertices with Gecode's distinct() per hexahedron instead of the "
-                         "DistinctVertices rule (same pruning; for measurements)")(
-      "homology", "force the Z2-homology rule on (default: on iff the boundary bounds balls)")(
-      "no-homology", "drop the Z2-homology rule")(
       "forbid-edge", po::value<std::vector<std::string>>()->composing(),
       "A,B: vertices A and B (1-based) must not be joined by an edge (repeatable; the worked "
       "example of docs/extending.md)");
+  add_rule_switches(desc);
 }
 
 void add_engine_options(po::options_description& desc) {
@@ -128,23 +155,12 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
     return false;
   };
   mo->front = vm["front"].as<std::string>();
-  mo->front_bound = vm.count("no-front-bound") == 0;
-  mo->front_vertex_bound = vm.count("no-front-vertex-bound") == 0;
-  mo->front_lookahead = vm.count("no-front-lookahead") == 0;
-  mo->label_bound = vm.count("no-label-bound") == 0;
-  mo->manifold = vm.count("no-manifold") == 0;
+  if (!read_rule_switches(vm, cmd, mo)) return false;
   const std::string sym = vm["symmetry"].as<std::string>();
   if (sym != "boundary" && sym != "lex-leader" && sym != "none")
     return bad("--symmetry is boundary, lex-leader or none, not '" + sym + "'");
   mo->symmetry = sym == "boundary" ? Symmetry::Boundary : sym == "lex-leader" ? Symmetry::LexLeader : Symmetry::None;
   mo->dominance_through_newest = vm.count("full-dominance-test") == 0;
-  mo->gecode_distinct = vm.count("gecode-distinct") > 0;
-  for (auto [on, off, sw] : {std::tuple{"bipartite", "no-bipartite", &mo->bipartite},
-                             std::tuple{"homology", "no-homology", &mo->homology}}) {
-    if (vm.count(on) && vm.count(off))
-      return bad(std::string("--") + on + " and --" + off + " contradict each other");
-    *sw = vm.count(on) ? Switch::On : vm.count(off) ? Switch::Off : Switch::Auto;
-  }
   if (vm.count("forbid-edge"))
     for (const std::string& p : vm["forbid-edge"].as<std::vector<std::string>>()) {
       int a = 0, b = 0;
@@ -216,18 +232,16 @@ bool check_user_constraints(const Problem& pb, const ModelOptions& mo, const std
 }
 
 void warn_unsound_rules(const Problem& pb, const ModelOptions& mo, const std::string& cmd) {
-  if (mo.bipartite == Switch::On && !pb.boundary().bipartite())
-    std::cerr << "hexcp " << cmd
-              << ": warning: --bipartite on a boundary that is not bipartite: no mesh can pass "
-                 "it\n";
-  if (mo.homology == Switch::On)
-    for (const auto& c : pb.boundary().components())
-      if (c.nesting != 0) {
-        std::cerr << "hexcp " << cmd << ": warning: --homology with a boundary component "
-                  << (c.nesting > 0 ? "inside another" : "that may lie inside another")
-                  << ": unsound when H2(domain; Z2) != 0 (see hexcp info)\n";
-        break;
-      }
+  for (const RuleDescriptor& r : rule_registry()) {
+    if (!r.soundness || mo.get(r.name) != Switch::On || on_by_default(r, pb.boundary())) continue;
+    const prop::Soundness s = r.soundness(pb.boundary());
+    if (s.sound != 1)
+      std::cerr << "hexcp " << cmd << ": warning: --" << r.flag << " may be unsound here: " << s.why << "\n";
+  }
+  const RuleSet rules = resolve_rules(pb, mo);
+  if (!rules.symmetry_dropped.empty())
+    std::cerr << "hexcp " << cmd << ": the boundary's symmetry is not broken: " << rules.symmetry_dropped
+              << " (every mesh is searched for)\n";
 }
 
 namespace {

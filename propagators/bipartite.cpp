@@ -86,4 +86,14 @@ ExecStatus Bipartite::filter(Space& home) {
   return ES_NOFIX;
 }
 
+Soundness Bipartite::soundness(const QuadMesh& m) {
+  if (m.bounds_balls()) return {1, "every mesh of a ball has a bipartite vertex graph (Eppstein 1999)"};
+  if (!m.bipartite())
+    return {0, "the boundary's vertex graph is not bipartite, so no mesh of this domain is, while meshes may "
+               "exist (Erickson 2014 only asks the null-homologous cycles of the boundary to be even); "
+               "--bipartite would reject every mesh"};
+  return {1, "the boundary is bipartite and every cycle of a mesh of a domain in R^3 is Z2-homologous to a "
+             "boundary cycle (as in a handlebody), so every cycle is even"};
+}
+
 }  // namespace hexcp::prop

@@ -59,6 +59,9 @@ class Bipartite : public HexRule {
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
   static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
+  /// Sound for balls, and for any domain whose boundary is bipartite (see
+  /// above); unsound where the boundary is not bipartite.
+  static Soundness soundness(const QuadMesh& boundary);
 };
 
 }  // namespace hexcp::prop

@@ -26,6 +26,8 @@
 // handle, and the state once for all rules.
 #pragma once
 
+#include <string>
+
 #include <gecode/int.hh>
 
 #include "state/mesh_state.hpp"
@@ -34,6 +36,13 @@ namespace hexcp::prop {
 
 /// The 8 variables of the hexahedron under construction.
 using HexVars = Gecode::IntVarArgs;
+
+/// Whether a rule is sound for a boundary: 1 yes, 0 no, -1 not known; and
+/// the reason, a clause ("every mesh of a ball has ...").
+struct Soundness {
+  int sound = 1;
+  std::string why;
+};
 
 class HexRule : public Gecode::Propagator {
  protected:

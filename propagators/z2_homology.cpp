@@ -46,4 +46,23 @@ ExecStatus Z2Homology::filter(Space& home) {
   return ES_FIX;
 }
 
+Soundness Z2Homology::soundness(const QuadMesh& m) {
+  bool nested = false, unknown = false;
+  for (const auto& c : m.components()) {
+    if (c.nesting < 0) unknown = true;
+    if (c.nesting > 0) nested = true;
+  }
+  if (m.bounds_balls())
+    return {1, "in a mesh of a ball every 2-cycle of quads bounds a set of hexahedra, so it has an even "
+               "number of quads"};
+  if (nested)
+    return {0, "a component encloses another, so H2(domain; Z2) != 0 (in a hollow ball the outer sphere is a "
+               "2-cycle that bounds no hexahedra) and --homology could reject valid meshes"};
+  if (unknown)
+    return {-1, "the coordinates do not tell whether a component encloses another; --homology is sound only "
+                "if none does (then H2(domain; Z2) = 0)"};
+  return {1, "no component encloses another, so H2(domain; Z2) = 0 (as for handlebodies) and every 2-cycle "
+             "bounds"};
+}
+
 }  // namespace hexcp::prop

@@ -46,6 +46,9 @@ class Z2Homology : public HexRule {
  public:
   static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
+  /// Sound when H2(domain; Z2) = 0: for balls, and where no component of
+  /// the boundary encloses another; unsound where one does.
+  static Soundness soundness(const QuadMesh& boundary);
   Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
 };
 

@@ -26,7 +26,7 @@ TEST_CASE("extending: ForbiddenEdges removes exactly the meshes with a forbidden
     INFO(instance);
     const Problem pb(boundary(name), Limits{h, v});
     ModelOptions mo;
-    mo.manifold = false;  // the pinched meshes too: enough of them for each forbidden edge to bite
+    mo.set("manifold", false);  // the pinched meshes too: enough of them for each forbidden edge to bite
     const Found all = search(pb, mo);
     REQUIRE(all.stats.complete);
     std::set<Canon> expected;
@@ -35,7 +35,7 @@ TEST_CASE("extending: ForbiddenEdges removes exactly the meshes with a forbidden
     mo.forbidden_edges = {{a, b}};
     const Found some = search(pb, mo, 2);
     CHECK(some.stats.complete);
-    CHECK(some.stats.rules.forbidden_edges);
+    CHECK(some.stats.rules.has("forbidden-edges"));
     CHECK(canonical_set(some, pb.nb()) == expected);
     CHECK(some.meshes.size() == expected.size());
     CHECK(expected.size() < all.meshes.size());  // the constraint bites on these instances

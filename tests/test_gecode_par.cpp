@@ -13,7 +13,7 @@ using namespace hexcp::test;
 TEST_CASE("gecode_par: the fixed work-stealing engine finds every mesh at 8 threads, run after run") {
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});  // 100 meshes, 96 of them pinched
   ModelOptions mo;
-  mo.manifold = false;
+  mo.set("manifold", false);
   const Found ref = search(pb, mo);
   REQUIRE(ref.stats.complete);
   REQUIRE(ref.stats.solutions == 100);

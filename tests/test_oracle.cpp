@@ -62,12 +62,12 @@ std::string difference(const std::set<MeshKey>& model, const std::set<MeshKey>& 
 ModelOptions rules(Switch bipartite, Switch homology, bool bound = true, bool lookahead = true,
                    bool manifold = false, bool vertex_bound = true) {
   ModelOptions mo;
-  mo.front_vertex_bound = vertex_bound;
-  mo.manifold = manifold;
-  mo.bipartite = bipartite;
-  mo.homology = homology;
-  mo.front_bound = bound;
-  mo.front_lookahead = lookahead;
+  mo.set("front-vertex-bound", vertex_bound);
+  mo.set("manifold", manifold);
+  mo.set("bipartite", bipartite);
+  mo.set("z2-homology", homology);
+  mo.set("front-bound", bound);
+  mo.set("front-lookahead", lookahead);
   return mo;
 }
 

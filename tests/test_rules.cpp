@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 
 #include "state/glue_candidates.hpp"
@@ -34,6 +35,7 @@
 #include "propagators/front_vertex_bound.hpp"
 #include "propagators/manifold.hpp"
 #include "propagators/z2_homology.hpp"
+#include "model/rules.hpp"
 #include "model_util.hpp"
 #include "rule_space.hpp"
 #include "search_util.hpp"
@@ -128,8 +130,8 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 20 * count; ++attempt) {
     NullSink sink;
     ModelOptions walk;
-    walk.manifold = false;  // pinched partial meshes too: more dead ends for the look-ahead
-    walk.front_vertex_bound = false;  // fronts it rejects too: dead ends for it
+    walk.set("manifold", false);  // pinched partial meshes too: more dead ends for the look-ahead
+    walk.set("front-vertex-bound", false);  // fronts it rejects too: dead ends for it
     HexSpace space(pb, walk, sink);
     Scenario sc;
     const int steps = 1 + static_cast<int>(rng() % std::max(1, pb.slots() - 1));
@@ -160,7 +162,7 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
 }
 
 struct Rule {
-  const char* name;
+  std::string name;
   GluedFn glued;
   PostFn post;
   Invariant invariant;
@@ -326,42 +328,45 @@ void manifold_claims(const RuleSpace& s, const Problem& pb) {
     }
 }
 
-template <class R>
-PostFn poster() {
-  return [](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
-    return R::post(home, x, st, k);
-  };
+/// Under which condition on the completed mesh a rule is sound (the rules
+/// sound for balls only), by rule name; the others: every valid mesh.
+Invariant invariant_of(const std::string& rule) {
+  if (rule == "bipartite") return Invariant::Bipartite;
+  if (rule == "z2-homology") return Invariant::Even;
+  if (rule == "manifold") return Invariant::Unpinched;
+  return Invariant::None;
 }
 
+/// The pruning each rule's header claims, by rule name (a rule not named
+/// here is checked for soundness only).
+std::function<void(const RuleSpace&, const Problem&)> claims_of(const std::string& rule) {
+  static const std::map<std::string, std::function<void(const RuleSpace&, const Problem&)>> claims{
+      {"edge-diagonal-disjoint", edd_claims}, {"distinct-vertices", distinct_claims},
+      {"face-match", face_match_claims},      {"front-bound", front_bound_claims},
+      {"front-vertex-bound", vertex_bound_claims}, {"front-lookahead", lookahead_claims},
+      {"bipartite", bipartite_claims},        {"z2-homology", homology_claims},
+      {"manifold", manifold_claims}};
+  const auto it = claims.find(rule);
+  return it != claims.end() ? it->second : [](const RuleSpace&, const Problem&) {};
+}
+
+/// Every pruning rule of the registry (model/rules.hpp) that posts a
+/// propagator, as the model would post it: the rules that change the answer
+/// by design (symmetry breaking, user constraints) are tested elsewhere.
 std::vector<Rule> rules(const Problem& pb) {
-  PartialMesh::Parts plain, colours, cycles;
-  colours.colours = true;
-  cycles.cycles = true;
-  const int slots = pb.slots();
-  return {
-      {"EdgeDiagonalDisjoint", prop::EdgeDiagonalDisjoint::glued, poster<prop::EdgeDiagonalDisjoint>(),
-       Invariant::None, plain, edd_claims},
-      {"DistinctVertices", prop::DistinctVertices::glued, poster<prop::DistinctVertices>(), Invariant::None,
-       plain, distinct_claims},
-      {"FaceMatch", prop::FaceMatch::glued, poster<prop::FaceMatch>(), Invariant::None, plain,
-       face_match_claims},
-      {"FrontBound", nullptr,
-       [slots](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
-         return prop::FrontBound::post(home, x, st, k, slots, true);
-       },
-       Invariant::None, plain, front_bound_claims},
-      {"FrontVertexBound", nullptr,
-       [slots](Gecode::Space& home, const prop::HexVars&, const prop::MeshStateHandle& st, int k) {
-         return prop::FrontVertexBound::post(home, st, k, slots);
-       },
-       Invariant::None, plain, vertex_bound_claims},
-      {"FrontLookahead", nullptr, poster<prop::FrontLookahead>(), Invariant::None, plain, lookahead_claims},
-      {"Bipartite", prop::Bipartite::glued, poster<prop::Bipartite>(), Invariant::Bipartite, colours,
-       bipartite_claims},
-      {"Z2Homology", nullptr, poster<prop::Z2Homology>(), Invariant::Even, cycles, homology_claims},
-      {"Manifold", prop::Manifold::glued, poster<prop::Manifold>(), Invariant::Unpinched, plain,
-       manifold_claims},
-  };
+  std::vector<Rule> out;
+  for (const RuleDescriptor& d : rule_registry()) {
+    if (d.kind != RuleKind::Pruning || d.by_default == RuleDefault::Data || !d.post) continue;
+    PartialMesh::Parts parts;
+    if (d.parts) d.parts(pb, &parts);
+    auto post = d.post;
+    out.push_back({d.name, d.glued ? GluedFn(d.glued) : GluedFn(),
+                   [post, &pb](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
+                     return post(RulePost{home, x, st, k, pb, nullptr});
+                   },
+                   invariant_of(d.name), parts, claims_of(d.name)});
+  }
+  return out;
 }
 
 /// Checks every rule on `count` scenarios of an instance (prefixes of
@@ -401,8 +406,8 @@ void require_effects(const std::map<std::string, Effect>& effects, const std::ve
   }
 }
 
-const std::vector<std::string> domain_rules{"EdgeDiagonalDisjoint", "DistinctVertices", "FaceMatch", "Bipartite",
-                                            "Z2Homology", "Manifold"};
+const std::vector<std::string> domain_rules{"edge-diagonal-disjoint", "distinct-vertices", "face-match",
+                                            "bipartite", "z2-homology", "manifold"};
 
 }  // namespace
 
@@ -429,7 +434,7 @@ TEST_CASE("rules: each rule alone removes only labels no valid completion uses (
   run_instance("block_2x2x1.mesh", 4, 0, 7, 40, effects);
   run_instance("block_3x1x1.mesh", 5, 1, 8, 40, effects);
   run_instance("cube.mesh", 3, 2, 9, 40, effects);
-  require_effects(effects, {"FrontBound"});
+  require_effects(effects, {"front-bound", "hex-limit"});
 }
 
 TEST_CASE("rules: each rule alone removes only labels no valid completion uses (random walks of the model)") {
@@ -438,7 +443,7 @@ TEST_CASE("rules: each rule alone removes only labels no valid completion uses (
   run_instance("block_2x2x1.mesh", 6, 1, 10, 100, effects, true);
   run_instance("block_2x2x1.mesh", 5, 2, 11, 100, effects, true);
   run_instance("block_3x1x1.mesh", 5, 1, 12, 100, effects, true);
-  require_effects(effects, {"FrontLookahead", "FrontBound", "FrontVertexBound", "EdgeDiagonalDisjoint", "FaceMatch"});
+  require_effects(effects, {"front-lookahead", "front-bound", "front-vertex-bound", "edge-diagonal-disjoint", "face-match"});
 }
 
 TEST_CASE("rules: FrontVertexBound counts the hexahedra a front's vertices need") {
@@ -460,8 +465,8 @@ TEST_CASE("rules: FrontVertexBound counts the hexahedra a front's vertices need"
     CAPTURE(name);
     const Problem pb(boundary(name), Limits{h, v});
     ModelOptions mo;
-    mo.front_vertex_bound = false;
-    mo.manifold = false;
+    mo.set("front-vertex-bound", false);
+    mo.set("manifold", false);
     const Found f = search(pb, mo);
     REQUIRE(!f.meshes.empty());
     long tight = 0;
@@ -479,4 +484,85 @@ TEST_CASE("rules: FrontVertexBound counts the hexahedra a front's vertices need"
     }
     CHECK(tight > 0);  // the bound is reached: a bound one higher would cut meshes
   }
+}
+
+// ---- a rule added through the registry alone -------------------------------
+
+namespace {
+
+/// A toy rule, as an extension would add one: the two ends of the
+/// hexahedron's interior diagonal (v0, v6) are different vertices (implied by
+/// DistinctVertices: sound). Declared not preserved by the boundary's
+/// automorphisms, to see the symmetry breaking give way to it.
+class ToyDiagonalEnds : public prop::HexRule {
+ public:
+  using HexRule::HexRule;
+  ToyDiagonalEnds(Gecode::Space& home, ToyDiagonalEnds& p) : HexRule(home, p) {}
+  static Gecode::ExecStatus post(const RulePost& p) {
+    Gecode::Home home = p.home;
+    (void)new (home) ToyDiagonalEnds(home, p.x, p.state, p.hex);
+    return Gecode::ES_OK;
+  }
+  Gecode::Propagator* copy(Gecode::Space& home) override { return new (home) ToyDiagonalEnds(home, *this); }
+  Gecode::ExecStatus filter(Gecode::Space& home) override {
+    for (auto [a, b] : {std::pair{0, 6}, std::pair{6, 0}})
+      if (x_[a].assigned() && Gecode::me_failed(x_[b].nq(home, x_[a].val()))) return Gecode::ES_FAILED;
+    return Gecode::ES_FIX;
+  }
+};
+
+bool names_rule(const std::vector<std::string>& names, const std::string& rule) {
+  return std::find(names.begin(), names.end(), rule) != names.end();
+}
+
+}  // namespace
+
+TEST_CASE("rules: a rule added through the registry alone is switched, reported, tested and respected by symmetry") {
+  const std::string toy = "toy-diagonal-ends";
+  const RuleRegistration reg({.name = toy, .flag = toy, .help = "the toy rule", .section = "user constraint",
+                              .boundary_invariant = false, .post = ToyDiagonalEnds::post});
+  REQUIRE(find_rule(toy) != nullptr);
+  const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
+  // Switched: on by default, off by its switch.
+  CHECK(resolve_rules(pb, ModelOptions{}).has(toy));
+  ModelOptions off;
+  off.set(toy, false);
+  CHECK_FALSE(resolve_rules(pb, off).has(toy));
+  // Reported: the search's rules name it, and it changes no answer.
+  const Found with = search(pb, ModelOptions{});
+  const Found without = search(pb, off);
+  CHECK(names_rule(with.stats.rules.names(), toy));
+  CHECK_FALSE(names_rule(without.stats.rules.names(), toy));
+  CHECK(canonical_set(with, pb.nb()) == canonical_set(without, pb.nb()));
+  // Tested: the oracle test of this file runs it like every other rule.
+  std::map<std::string, Effect> effects;
+  run_instance("cube.mesh", 7, 3, 1, 20, effects);
+  require_effects(effects, {toy});
+  // Respected: it is not preserved by the boundary's automorphisms, so the
+  // boundary's symmetry is not broken while it is on.
+  ModelOptions sym;
+  sym.symmetry = Symmetry::Boundary;
+  const RuleSet broken = resolve_rules(pb, sym);
+  CHECK_FALSE(broken.breaks_symmetry());
+  CHECK(broken.symmetry_dropped.find(toy) != std::string::npos);
+  sym.set(toy, false);
+  CHECK(resolve_rules(pb, sym).breaks_symmetry());
+  CHECK_THROWS_AS(RuleRegistration({.name = toy}), std::invalid_argument);
+}
+
+TEST_CASE("rules: every switchable rule is named by its switch, and unknown names are refused") {
+  for (const RuleDescriptor& r : rule_registry()) {
+    CAPTURE(r.name);
+    if (r.flag.empty()) continue;
+    CHECK(find_rule_flag(r.flag) == &r);
+    ModelOptions mo;
+    mo.set(r.name, Switch::Off);
+    CHECK(mo.get(r.name) == Switch::Off);
+  }
+  ModelOptions mo;
+  CHECK_THROWS_AS(mo.set("no-such-rule", true), std::invalid_argument);
+  CHECK_THROWS_AS(mo.set("edge-diagonal-disjoint", false), std::invalid_argument);  // not switchable
+  // The registry's rules all have distinct names.
+  std::set<std::string> names;
+  for (const RuleDescriptor& r : rule_registry()) CHECK(names.insert(r.name).second);
 }

@@ -68,8 +68,8 @@ TEST_CASE("search: the solid torus ring's own grid is found (invariants forced o
   if (sanitized) return;  // 460,000 nodes: Release only
   const Problem pb = problem("torus_ring.mesh", 8, 0);
   ModelOptions mo;
-  mo.bipartite = Switch::On;
-  mo.homology = Switch::On;
+  mo.set("bipartite", Switch::On);
+  mo.set("z2-homology", Switch::On);
   MeshData grid = read_mesh(std::string(HEXCP_SOURCE_DIR) + "/examples/data/grids/torus_ring.mesh");
   Found f = search(pb, mo, 2);
   CHECK(f.stats.complete);
@@ -122,10 +122,10 @@ TEST_CASE("search: counts agree for 1 and 2 threads, vertex and value orders, pr
       CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
     }
     mo = {};
-    mo.front_lookahead = false;
+    mo.set("front-lookahead", false);
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
     mo = {};
-    mo.front_vertex_bound = false;
+    mo.set("front-vertex-bound", false);
     CHECK(search(pb, mo, 1, false).stats.solutions == ref.stats.solutions);
   }
 }
@@ -245,7 +245,7 @@ TEST_CASE("search: a solution limit with several threads stops at the limit") {
   // counts solutions as they come (whole-subproblem reports would overshoot).
   const Problem pb = problem("block_3x1x1.mesh", 12, 6);  // 100 meshes, 96 pinched
   ModelOptions mo;
-  mo.manifold = false;
+  mo.set("manifold", false);
   for (auto mode : {ParallelMode::Processes, ParallelMode::Split}) {
     SearchOptions so;
     so.threads = 2;

@@ -53,7 +53,7 @@ oracle::MeshKey class_key(const std::vector<Hex>& hexes, const std::vector<sym::
 
 ModelOptions options(bool manifold, Symmetry s) {
   ModelOptions mo;
-  mo.manifold = manifold;
+  mo.set("manifold", manifold);
   mo.symmetry = s;
   return mo;
 }
@@ -81,8 +81,8 @@ TEST_CASE("symmetry: every class once, and the orbit sizes add up to the plain c
       const Found plain = search(pb, options(x.manifold, Symmetry::None));
       const Found broken = search(pb, options(x.manifold, method));
       REQUIRE(broken.stats.complete);
-      CHECK(broken.stats.rules.boundary_symmetry == (method == Symmetry::LexLeader));
-      CHECK(broken.stats.rules.sibling_dominance == (method == Symmetry::Boundary));
+      CHECK(broken.stats.rules.has("boundary-lex-leader") == (method == Symmetry::LexLeader));
+      CHECK(broken.stats.rules.has("sibling-dominance") == (method == Symmetry::Boundary));
       CHECK(broken.stats.group_order == static_cast<int>(group.size()));
       CHECK(broken.stats.solutions == plain.stats.solutions);
       CHECK(broken.stats.classes == broken.meshes.size());
@@ -189,9 +189,9 @@ TEST_CASE("symmetry: dominance tested through the newest hexahedron prunes exact
       const Found newest = search(pb, mo);
       mo.dominance_through_newest = false;
       const Found full = search(pb, mo);
-      REQUIRE(full.stats.rules.sibling_dominance);
-      CHECK_FALSE(full.stats.rules.dominance_through_newest);
-      CHECK(newest.stats.rules.dominance_through_newest);
+      REQUIRE(full.stats.rules.has("sibling-dominance-full-test"));
+      CHECK_FALSE(full.stats.rules.has("sibling-dominance"));
+      CHECK(newest.stats.rules.has("sibling-dominance"));
       CHECK(newest.stats.nodes == full.stats.nodes);
       CHECK(newest.stats.failures == full.stats.failures);
       CHECK(newest.stats.classes == full.stats.classes);
@@ -217,21 +217,21 @@ TEST_CASE("symmetry: off with forbidden edges, and with the precedences a method
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{12, 6});
   ModelOptions mo = options(true, Symmetry::LexLeader);
   mo.forbidden_edges = {{0, 6}};
-  CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
+  CHECK_FALSE(resolve_rules(pb, mo).has("boundary-lex-leader"));
   mo.forbidden_edges.clear();
   mo.precedence = Precedence::None;
-  CHECK_FALSE(resolve_rules(pb, mo).boundary_symmetry);
+  CHECK_FALSE(resolve_rules(pb, mo).has("boundary-lex-leader"));
   mo.precedence = Precedence::Builtin;
-  CHECK(resolve_rules(pb, mo).boundary_symmetry);
+  CHECK(resolve_rules(pb, mo).has("boundary-lex-leader"));
   mo.symmetry = Symmetry::Boundary;
-  CHECK(resolve_rules(pb, mo).sibling_dominance);
+  CHECK(resolve_rules(pb, mo).breaks_symmetry());
   mo.precedence = Precedence::Propagator;
-  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
+  CHECK_FALSE(resolve_rules(pb, mo).breaks_symmetry());
   mo.precedence = Precedence::Gecode;
-  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
+  CHECK_FALSE(resolve_rules(pb, mo).breaks_symmetry());
   mo.precedence = Precedence::None;
-  CHECK(resolve_rules(pb, mo).sibling_dominance);
+  CHECK(resolve_rules(pb, mo).breaks_symmetry());
   mo.precedence = Precedence::Builtin;
   mo.forbidden_edges = {{0, 6}};
-  CHECK_FALSE(resolve_rules(pb, mo).sibling_dominance);
+  CHECK_FALSE(resolve_rules(pb, mo).breaks_symmetry());
 }

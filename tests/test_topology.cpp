@@ -65,9 +65,9 @@ QuadMesh two_cubes() {
 /// The manifold rule off: the pinched meshes hold most of the odd ones.
 ModelOptions rules(Switch bip, Switch hom) {
   ModelOptions mo;
-  mo.manifold = false;
-  mo.bipartite = bip;
-  mo.homology = hom;
+  mo.set("manifold", false);
+  mo.set("bipartite", bip);
+  mo.set("z2-homology", hom);
   return mo;
 }
 
@@ -415,7 +415,7 @@ TEST_CASE("bipartite: a boundary that is not bipartite fails at once") {
   REQUIRE_FALSE(b.bipartite());
   const Problem pb(b, Limits{3, 0});
   // Off by default there, and the whole model then does not fail at once.
-  CHECK_FALSE(resolve_rules(pb, ModelOptions{}).bipartite);
+  CHECK_FALSE(resolve_rules(pb, ModelOptions{}).has("bipartite"));
   NullSink sink;
   HexSpace m(pb, ModelOptions{}, sink);
   CHECK(m.status() != SS_FAILED);
@@ -492,15 +492,15 @@ TEST_CASE("topology rules: every mesh they remove fails a check, and only those"
     CAPTURE(x.v);
     const QuadMesh b = test::boundary(std::string(x.name) + ".mesh");
     const Problem pb(b, Limits{x.h, x.v});
-    REQUIRE(resolve_rules(pb, ModelOptions{}).bipartite);
-    REQUIRE(resolve_rules(pb, ModelOptions{}).homology);
+    REQUIRE(resolve_rules(pb, ModelOptions{}).has("bipartite"));
+    REQUIRE(resolve_rules(pb, ModelOptions{}).has("z2-homology"));
     const Outcome on = run(pb, Switch::On, Switch::On);
     const Outcome no_bip = run(pb, Switch::Off, Switch::On);
     const Outcome no_hom = run(pb, Switch::On, Switch::Off);
     const Outcome off = run(pb, Switch::Off, Switch::Off);
     // Auto is On on balls: the default search finds the same meshes.
     ModelOptions plain;
-    plain.manifold = false;
+    plain.set("manifold", false);
     CHECK(test::search(pb, plain).stats.solutions == on.count);
 
     // With every rule on: exactly the meshes of the unrestricted search
@@ -564,14 +564,14 @@ TEST_CASE("topology rules: the whole model rejects the odd-2-cycle mesh of block
 TEST_CASE("topology rules: resolved from the boundary, forced by the switches") {
   const Problem ball(test::boundary("cube.mesh"), Limits{1, 0});
   const Problem torus(test::boundary("torus_ring.mesh"), Limits{1, 0});
-  CHECK(resolve_rules(ball, ModelOptions{}).bipartite);
-  CHECK(resolve_rules(ball, ModelOptions{}).homology);
-  CHECK_FALSE(resolve_rules(torus, ModelOptions{}).bipartite);
-  CHECK_FALSE(resolve_rules(torus, ModelOptions{}).homology);
-  CHECK(resolve_rules(torus, rules(Switch::On, Switch::On)).bipartite);
-  CHECK(resolve_rules(torus, rules(Switch::On, Switch::On)).homology);
-  CHECK_FALSE(resolve_rules(ball, rules(Switch::Off, Switch::On)).bipartite);
-  CHECK_FALSE(resolve_rules(ball, rules(Switch::On, Switch::Off)).homology);
+  CHECK(resolve_rules(ball, ModelOptions{}).has("bipartite"));
+  CHECK(resolve_rules(ball, ModelOptions{}).has("z2-homology"));
+  CHECK_FALSE(resolve_rules(torus, ModelOptions{}).has("bipartite"));
+  CHECK_FALSE(resolve_rules(torus, ModelOptions{}).has("z2-homology"));
+  CHECK(resolve_rules(torus, rules(Switch::On, Switch::On)).has("bipartite"));
+  CHECK(resolve_rules(torus, rules(Switch::On, Switch::On)).has("z2-homology"));
+  CHECK_FALSE(resolve_rules(ball, rules(Switch::Off, Switch::On)).has("bipartite"));
+  CHECK_FALSE(resolve_rules(ball, rules(Switch::On, Switch::Off)).has("z2-homology"));
   auto names = resolve_rules(ball, ModelOptions{}).names();
   CHECK(std::count(names.begin(), names.end(), "bipartite") == 1);
   CHECK(std::count(names.begin(), names.end(), "z2-homology") == 1);
@@ -579,6 +579,6 @@ TEST_CASE("topology rules: resolved from the boundary, forced by the switches") 
   CHECK(std::count(names.begin(), names.end(), "bipartite") == 0);
   // Two disjoint balls: bounds_balls, both on.
   const Problem two(two_cubes(), Limits{2, 0});
-  CHECK(resolve_rules(two, ModelOptions{}).bipartite);
-  CHECK(resolve_rules(two, ModelOptions{}).homology);
+  CHECK(resolve_rules(two, ModelOptions{}).has("bipartite"));
+  CHECK(resolve_rules(two, ModelOptions{}).has("z2-homology"));
 }

@@ -158,7 +158,7 @@ TEST_CASE("untangle: a failure never claims a valid mesh (3x1x1 block, 6 interio
   // (Pinched ones included: 96 of the 100.)
   const Problem pb(boundary("block_3x1x1.mesh"), Limits{200, 6});
   ModelOptions mo;
-  mo.manifold = false;
+  mo.set("manifold", false);
   const Found f = search(pb, mo);
   REQUIRE(f.meshes.size() == 100);
   UntangleOptions opt;
