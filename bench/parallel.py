@@ -34,7 +34,7 @@ summed subproblem time taken by the largest 1 % of subproblems (ceil(count/100) 
 
 Writes bench/results/parallel-<instance>-H<h>-V<v>.csv (one row per run) and .json (everything:
 machine, command, runs, summary, subproblem spreads, disagreements) unless --csv/--json say
-otherwise ("-" = do not write), and prints a Markdown section for docs/benchmarks.md. --smoke runs
+otherwise ("-" = do not write), and prints a Markdown section for docs/benchmarks/parallel.md. --smoke runs
 examples/data/block_3x1x1.mesh -H 12 -V 6, one repeat, T <= 2, MPI with 3 ranks if available, in a
 few seconds, writes no files unless asked, and prints "parallel benchmark: all runs agree" when
 everything agrees (for the test suite).

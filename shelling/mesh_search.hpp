@@ -11,7 +11,7 @@
 // fewest quads are both the likeliest hits and the cheapest ones (measured:
 // the spindle gets 40 hexahedra and the pyramid 36 in under a second,
 // against 46 and 46 with the earlier default, 100 per self-crossing quad
-// (shelling/chords.hpp) before the quads; docs/benchmarks.md). Several
+// (shelling/chords.hpp) before the quads; docs/benchmarks/shelling.md). Several
 // scores keep one queue each over the same regions; the next region comes
 // from the queue that has used the least time so far, and each region is
 // expanded once (the self-crossings first reaches the table of the larger
@@ -21,7 +21,7 @@
 // (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
 // first after 20,000 expansions: on the boundaries measured, wherever the
 // fewest quads first found a mesh within a minute it did within that, and
-// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks.md).
+// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks/shelling.md).
 // A region met before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around

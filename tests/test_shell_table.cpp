@@ -192,7 +192,7 @@ TEST_CASE("mesh search: the spindle and the pyramid with a small table give vali
     else CHECK(ball_by_shelling(m.hexes));
     // The default score (fewest quads first) reaches the thesis's figure of
     // 44 for the spindle (and 36 for the pyramid) with the n <= 7 table
-    // already (docs/benchmarks.md); the n <= 6 table of the sanitizer build
+    // already (docs/benchmarks/shelling.md); the n <= 6 table of the sanitizer build
     // gives 50 and 54.
     if (!sanitized && std::string(name) != "block_2x2x2.mesh") CHECK(m.hexes.size() <= 44);
     MESSAGE(std::string(name) << ": " << m.hexes.size() << " hexahedra (" << m.search_hexes << " + "

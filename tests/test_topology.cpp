@@ -221,7 +221,7 @@ std::vector<Quad> fixed_quads(const QuadMesh& b, const std::vector<Hex>& placed,
 
 TEST_CASE("z2-homology: an odd 2-cycle fails as soon as its quads are fixed") {
   // block_2x2x1 within 8 hexahedra and 4 interior vertices has one
-  // combinatorial mesh with an odd 2-cycle (docs/benchmarks.md). Built
+  // combinatorial mesh with an odd 2-cycle (docs/benchmarks/exhaustive-search.md). Built
   // vertex by vertex with only this rule of the two, it must fail at the
   // very step where the quads fixed so far first hold an odd 2-cycle (by the
   // independent checker of mesh/topology.hpp), and not before.
