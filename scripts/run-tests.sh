@@ -51,9 +51,8 @@ fi
 
 if [[ "$what" != release ]]; then
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests ($asan_build)"
-  # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line): measured on this
-  # machine, the build takes 9.4 min instead of 13.1 with -O2 -g and the tests 6.1 min instead
-  # of 4.9 (docs/benchmarks/build.md): about 2.5 minutes less in all.
+  # -O1 -g1 (line tables: the sanitizers' stack traces keep file and line): a shorter build
+  # than with -O2 -g, for slower tests, less time in all (measured: docs/benchmarks/build.md).
   # Without precompiled headers (-DHEXCP_PCH=OFF), so that a file that does not include what it
   # uses fails here (the Release build's precompiled headers would hide it).
   cmake -S "$root" -B "$asan_build" -DHEXCP_SANITIZE=ON -DHEXCP_MPI=OFF -DHEXCP_PCH=OFF \

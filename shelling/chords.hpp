@@ -7,9 +7,9 @@
 // mesh's sheets (its dual surfaces) meet it. A quad where one chord crosses
 // itself needs a sheet that crosses itself, the structure that makes the
 // octagonal spindle (1 chord, 8 self-crossings) and Schneiders' pyramid (2
-// chords, 8 self-crossings) hard. Of the 476,520 boundaries of the table up
-// to 9 hexahedra, 99.4% have none (measured; docs/shelling.md). Counting
-// them is O(|Q|) (union-find over the half-edges).
+// chords, 8 self-crossings) hard; few boundaries of the table have any
+// (measured: docs/benchmarks/shelling.md). Counting them is O(|Q|)
+// (union-find over the half-edges).
 #pragma once
 
 #include "symmetry/quad_graph.hpp"

@@ -9,19 +9,14 @@
 // number of quads. The table holds small boundaries, and a buffered
 // completion costs flips + quads + table hexahedra, so the regions with the
 // fewest quads are both the likeliest hits and the cheapest ones (measured:
-// the spindle gets 40 hexahedra and the pyramid 36 in under a second,
-// against 46 and 46 with the earlier default, 100 per self-crossing quad
-// (shelling/chords.hpp) before the quads; docs/benchmarks/shelling.md). Several
-// scores keep one queue each over the same regions; the next region comes
-// from the queue that has used the least time so far, and each region is
-// expanded once (the self-crossings first reaches the table of the larger
-// trapezohedra where the quads first finds no hit in minutes: `hexcp mesh
-// --weights 0,1,0/100,1,0`). If no mesh is found within a number of
-// expansions, the search can start again from the boundary with more scores
+// docs/benchmarks/shelling.md). Several scores keep one queue each over the
+// same regions (e.g. the self-crossing quads of shelling/chords.hpp first,
+// `hexcp mesh --weights 0,1,0/100,1,0`); the next region comes from the
+// queue that has used the least time so far, and each region is expanded
+// once. If no mesh is found within a number of expansions, the search can
+// start again from the boundary with more scores
 // (MeshSearchOptions::later_scores; `hexcp mesh` adds the self-crossings
-// first after 20,000 expansions: on the boundaries measured, wherever the
-// fewest quads first found a mesh within a minute it did within that, and
-// the two queues mesh the larger trapezohedra in seconds; docs/benchmarks/shelling.md).
+// first after 20,000 expansions; measured: docs/benchmarks/shelling.md).
 // A region met before (up to isomorphism: the 64-bit hash of its canonical code) is not
 // kept again unless it is met by fewer flips (a buffered completion costs
 // flips + quads + table hexahedra): a heuristic (the partial meshes around

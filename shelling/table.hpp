@@ -16,8 +16,7 @@
 // hexahedra. A state of an already recorded boundary that leads further is
 // kept as a shadow record, the parent of what it leads to. (With `greedy`,
 // the thesis's Algorithm 8 as written: only each boundary's first state is
-// expanded. Measured: the same counts up to n = 9, three boundaries fewer
-// at n = 10 than Table 5.1, which the states give exactly.)
+// expanded, which can miss boundaries; measured: docs/benchmarks/shelling.md.)
 //
 // Equality is the canonical code (symmetry/canonical_code.hpp, a complete
 // invariant: one hash and one memcmp), in place of the thesis's signature

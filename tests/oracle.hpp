@@ -64,10 +64,9 @@
 // exist.)
 //
 // Cost: exponential. Per node, one candidate list per open face (cut short
-// at the shortest so far), each a search over the four free corners. In
-// the Release build: block_3x1x1 H <= 9, V <= 6 (196 meshes) in 1.5 s; an
-// L of 4 cubes H <= 8, V <= 3 (50 meshes) in 3 s; the cube H <= 7, V <= 8
-// in 0.1 s. Not for the pyramid or the spindle.
+// at the shortest so far), each a search over the four free corners: fit
+// for the small blocks and polycubes of the tests (measured:
+// docs/benchmarks/build.md), not for the pyramid or the spindle.
 #pragma once
 
 #include <array>
@@ -135,7 +134,7 @@ struct Options {
   /// their corners are set; rule 1 against the hexahedron each boundary
   /// quad will lie in; the open face with the fewest candidates closed
   /// first. Off: the definition only, on complete tuples, first open face
-  /// first — slow, kept to test the pruned search against.
+  /// first — slow: the reference the pruned search is tested against.
   bool pruned = true;
 };
 

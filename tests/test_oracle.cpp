@@ -297,7 +297,7 @@ TEST_CASE("oracle: the pruned search finds what the plain one does (any labellin
     for (int k = 4; k < 8; ++k) CHECK(support[k].size() == 1);  // the grid only, at these limits
   }
   // Three positions fixed, five free: every tuple is tried.
-  if (test::sanitized) return;  // 3 s of the sanitizer build's CPU
+  if (test::sanitized) return;  // slow there (measured: docs/benchmarks/build.md)
   oracle::PartialHex three = oracle::free_hex;
   three[0] = q[0], three[3] = q[1], three[2] = q[2];
   const auto wide = pruned.slot_support({}, three);

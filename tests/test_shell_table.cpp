@@ -216,7 +216,7 @@ TEST_CASE("mesh search: two scores share the search (each region expanded once),
   else CHECK(ball_by_shelling(m.hexes));
   // Run to exhaustion (5 flips at most, no table) with one score, then with
   // the same score twice: the same regions, each expanded once though both
-  // queues hold it (877 expansions of 10,408 regions kept, not twice as many).
+  // queues hold it (not twice as many expansions).
   shell::MeshSearchOptions small, twice;
   small.max_flips = twice.max_flips = 5;
   small.time_limit_s = twice.time_limit_s = 600;  // keep going: until no region is left

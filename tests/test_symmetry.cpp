@@ -175,7 +175,7 @@ TEST_CASE("symmetry: the same classes for every method, front heuristic, thread 
 TEST_CASE("symmetry: dominance tested through the newest hexahedron prunes exactly what the full test prunes") {
   // Sequentially every parent was tested, so the restriction is exact
   // (symmetry/sibling_dominance.hpp): the same nodes, not only the same
-  // classes. Spindle H <= 13: a tree of 9,077 nodes without meshes.
+  // classes. Spindle H <= 13: a tree without meshes, explored in full.
   std::vector<Instance> all(std::begin(instances), std::end(instances));
   all.push_back({"spindle.mesh", 13, 60, true});
   for (const Instance& x : all) {
@@ -202,8 +202,8 @@ TEST_CASE("symmetry: dominance tested through the newest hexahedron prunes exact
 }
 
 TEST_CASE("symmetry: dominance prunes more than the lex-leader on the spindle") {
-  // H <= 13 has no mesh: both trees are explored in full (measured: 29,401
-  // nodes with the lex-leader, 9,077 with dominance, 30,976 with neither).
+  // H <= 13 has no mesh: both trees are explored in full (measured:
+  // docs/benchmarks/exhaustive-search.md).
   const Problem pb(boundary("spindle.mesh"), Limits{13, 60});
   const Found lex = search(pb, options(true, Symmetry::LexLeader));
   const Found dom = search(pb, options(true, Symmetry::Boundary));

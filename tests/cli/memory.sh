@@ -1,8 +1,7 @@
 # hexcp search's memory does not grow with the nodes it visits: the rules
 # posted at every node share one entry of Gecode's propagator information
-# (prop::RulePostAnchor). Before, each node left about 40 bytes behind
-# (pyramid V <= 10: 96 MB, V <= 11: 454 MB); now V <= 9 (482,221 nodes)
-# peaks where V <= 7 (30,497 nodes) does.
+# (prop::RulePostAnchor), so the peak of the pyramid at V <= 9 stays within
+# 6000 KiB of its peak at V <= 7 (measured: docs/benchmarks/exhaustive-search.md).
 #   bash memory.sh HEXCP SOURCE_DIR
 set -euo pipefail
 hexcp="$1"

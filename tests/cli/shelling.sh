@@ -99,11 +99,11 @@ json "$out" 'assert d["found"] and d["fallback_started_after"] == 0, d' "mesh --
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --fallback none --fallback-after 0 --json 2>/dev/null)" ||
   fail "mesh --fallback none exited $?"
 json "$out" "assert d['fallback_started_after'] is None and d['hexes'] == $default_hexes, d" "mesh --fallback none"
-# other weights of the score (the earlier default, self-crossings first): still a valid mesh
+# other weights of the score (self-crossings first): still a valid mesh
 out="$("$hexcp" mesh "$data/spindle.mesh" --table "$tmp/t6.bin" --weights 100,1,0 -o "$tmp/mesh-w" --json 2>/dev/null)" ||
   fail "mesh --weights exited $?"
 json "$out" 'assert d["found"], d' "mesh --weights 100,1,0"
-# (the weights are used: with this table the two scores reach different meshes, 62 and 50 hexahedra)
+# (the weights are used: with this table the two scores reach meshes of different sizes)
 json "$out" "assert d['hexes'] != $default_hexes, d" "mesh --weights 100,1,0 against the default"
 "$hexcp" check "$data/spindle.mesh" "$tmp/mesh-w/mesh.mesh" --topology | grep -qF "a 3-ball: yes" || fail "check the weighted mesh"
 # two scores, one queue each sharing the time: still a valid mesh
