@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Per-node cost and bytes copied per clone against the limits (issue 10 goal): the same tree
+"""Per-node cost and bytes copied per clone against the limits: the same tree
 searched with a limit that does not bind raised, and levels of V side by side.
 
   bench/cost_flat.py HEXCP [--runs 3] [--cpu N] [--csv OUT.csv] [--json OUT.json]

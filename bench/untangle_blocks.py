@@ -36,7 +36,7 @@ DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples"
 # -H 200 -V 5 takes longer than this benchmark should).
 CASES = [("cube", 200, 4), ("block_2x1x1", 200, 4), ("block_3x1x1", 200, 4),
          ("block_2x2x1", 200, 4), ("block_2x2x2", 8, 5),
-         # beyond the goal: more interior vertices
+         # beyond those limits: more interior vertices
          ("cube", 200, 8), ("block_2x1x1", 200, 8), ("block_3x1x1", 200, 6),
          ("block_2x2x1", 200, 6)]
 SMOKE = [("cube", 200, 8), ("block_2x2x1", 12, 4)]

@@ -1,4 +1,4 @@
-# Small input gaps (issue 13, case 7): a MEDIT file that ends without End
+# Small input gaps: a MEDIT file that ends without End
 # (such as a file cut short at a section boundary) is refused with exit 2 and
 # a message naming it, while the whole file is read; a UTF-8 byte-order mark
 # at the start of a .mesh, .obj or .off file is skipped.

@@ -1,4 +1,4 @@
-# Every journal record is bound to its plan (issue 13, case 2): a work
+# Every journal record is bound to its plan: a work
 # directory whose plan is lost but whose journal is kept, resumed with
 # another -t, is refused (exit 2, a message naming the journal) instead of
 # merging old records into a new plan; a journal copied from another job is

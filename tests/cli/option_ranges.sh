@@ -1,4 +1,4 @@
-# Options are range-checked before conversion (issue 13, case 5): negative
+# Options are range-checked before conversion: negative
 # values of unsigned options are errors (not huge numbers), and time options
 # must be finite numbers of seconds from 0 (none) to 1e9: each bad value
 # gives exit 2 and a message naming the option, at once.

@@ -1,6 +1,6 @@
-# An output directory that already holds solutions is refused (issue 13,
-# case 6): `-o DIR` with solution-* files of an earlier run gives exit 2 and
-# leaves them as they were, unless --overwrite, which removes them first (so
+# An output directory that already holds solutions is refused: `-o DIR`
+# with solution-* files of an earlier run gives exit 2 and leaves them as
+# they were, unless --overwrite, which removes them first (so
 # that DIR then holds this run's meshes only); temporary files left by a
 # killed run are removed, and said, by the next run and by --resume; those of
 # a process still running are left alone. `bound -o` does the same for its

@@ -1,4 +1,4 @@
-# Every path argument is checked (issue 13, case 3): a directory (or a
+# Every path argument is checked: a directory (or a
 # missing file, or a file where a directory is wanted) given as a boundary,
 # a solution, an .obj or .off surface, a --resume, -o or --work-dir
 # directory gives exit 2 and a message naming it, never an abort.

@@ -1,4 +1,4 @@
-# Thread counts are range-checked (issue 13, case 4): -t above the stated
+# Thread counts are range-checked: -t above the stated
 # maximum (64 per core) gives exit 2 and a message stating it, for search and
 # bound, instead of an abort; and a search never starts more threads or
 # worker processes than it has subproblems.

@@ -1,4 +1,4 @@
-# A work directory belongs to one run at a time (issue 13, case 1): while a
+# A work directory belongs to one run at a time: while a
 # search writes DIR, a second `--resume DIR` and a new job in DIR are
 # refused with exit 2 and a message naming the holder's pid, and the holder
 # goes on undisturbed; once the holder is gone (SIGINT, or kill -9: the lock
