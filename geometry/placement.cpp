@@ -1,4 +1,4 @@
-// hexcp — mesh core: Laplacian placement of interior vertices.
+// hexcp — geometry: Laplacian placement of interior vertices.
 #include "geometry/placement.hpp"
 
 #include <Eigen/SparseCholesky>

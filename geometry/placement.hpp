@@ -1,4 +1,4 @@
-// hexcp — mesh core: coordinates for the interior vertices of a solution.
+// hexcp — geometry: coordinates for the interior vertices of a solution.
 //
 // Each interior vertex is placed at the average of its neighbours (the
 // vertices it shares an edge with), the boundary fixed: a sparse Laplace

@@ -1,4 +1,4 @@
-// hexcp — mesh core: the scaled Jacobian of hexahedra (Verdict's definition).
+// hexcp — geometry: the scaled Jacobian of hexahedra (Verdict's definition).
 #include "geometry/quality.hpp"
 
 #include <algorithm>

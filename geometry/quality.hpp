@@ -1,4 +1,4 @@
-// hexcp — mesh core: element quality of trilinear hexahedra, the scaled
+// hexcp — geometry: element quality of trilinear hexahedra, the scaled
 // Jacobian as VTK's vtkMeshQuality (HexScaledJacobian) and the Verdict
 // library (v_hex_scaled_jacobian; Knupp 2000, "Achieving finite element
 // mesh quality via optimization of the Jacobian matrix norm") compute it.

@@ -1,4 +1,4 @@
-// hexcp — mesh core: untangling by a regularised barrier and Newton's method.
+// hexcp — geometry: untangling by a regularised barrier and Newton's method.
 #include "geometry/untangle.hpp"
 #include "geometry/untangle_energy.hpp"
 

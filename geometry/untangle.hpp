@@ -1,4 +1,4 @@
-// hexcp — mesh core: untangling, coordinates for the interior vertices of a
+// hexcp — geometry: untangling, coordinates for the interior vertices of a
 // combinatorial mesh that make every hexahedron valid (a positive scaled
 // Jacobian at the 9 points where VTK measures it: geometry/quality.hpp), the
 // boundary vertices fixed bit for bit.

@@ -1,4 +1,4 @@
-// hexcp — search: simplifying a mesh by remeshing cavities (thesis 4.2).
+// hexcp — simplify: simplifying a mesh by remeshing cavities (thesis 4.2).
 #include "simplify/cavity_simplify.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// hexcp — search: simplifying a hexahedral mesh by remeshing cavities
+// hexcp — simplify: simplifying a hexahedral mesh by remeshing cavities
 // (thesis, 4.2, Algorithm 3).
 //
 // A cavity is a set of hexahedra grown from a random one by random
