@@ -192,7 +192,7 @@ TEST_CASE("mesh search: the spindle and the pyramid with a small table give vali
     else CHECK(ball_by_shelling(m.hexes));
     // The default score (fewest quads first) reaches the thesis's figure of
     // 44 for the spindle (and 36 for the pyramid) with the n <= 7 table
-    // already (docs/benchmarks.md); the n <= 6 table of the sanitizer build
+    // already (docs/benchmarks/shelling.md); the n <= 6 table of the sanitizer build
     // gives 50 and 54.
     if (!sanitized && std::string(name) != "block_2x2x2.mesh") CHECK(m.hexes.size() <= 44);
     MESSAGE(std::string(name) << ": " << m.hexes.size() << " hexahedra (" << m.search_hexes << " + "
@@ -216,7 +216,7 @@ TEST_CASE("mesh search: two scores share the search (each region expanded once),
   else CHECK(ball_by_shelling(m.hexes));
   // Run to exhaustion (5 flips at most, no table) with one score, then with
   // the same score twice: the same regions, each expanded once though both
-  // queues hold it (877 expansions of 10,408 regions kept, not twice as many).
+  // queues hold it (not twice as many expansions).
   shell::MeshSearchOptions small, twice;
   small.max_flips = twice.max_flips = 5;
   small.time_limit_s = twice.time_limit_s = 600;  // keep going: until no region is left
