@@ -1,8 +1,9 @@
 // hexcp — branchers: FrontBrancher.
 #include "branchers/front_brancher.hpp"
 
-#include "state/glue_candidates.hpp"
+#include "branchers/fold_hex.hpp"
 #include "propagators/interior_precedence.hpp"
+#include "state/glue_candidates.hpp"
 
 using namespace Gecode;
 
@@ -11,10 +12,11 @@ namespace hexcp::branch {
 
 namespace {
 
-/// The five kinds of choice the brancher makes.
+/// The kinds of choice the brancher makes (the numbers are archived in
+/// subproblem paths and journals: kept as they are).
 class FrontChoice : public Choice {
  public:
-  enum Kind { Glue = 0, Vertex = 1, Solution = 2, Broken = 3, Dominated = 4 };
+  enum Kind { Glue = 0, Vertex = 1, Broken = 3, Dominated = 4 };
   Kind kind;
   int hex = 0;              ///< the hexahedron glued or branched on
   int pos = 0;              ///< Vertex: the position in the hexahedron
@@ -22,8 +24,6 @@ class FrontChoice : public Choice {
   /// hex > 0); Vertex: the alternatives.
   std::vector<int> values;
   Hex corners{};            ///< Vertex: the hexahedron's labels at the choice (-1: free)
-  std::vector<Hex> hexes;   ///< Solution: the mesh
-  int interior = 0;         ///< Solution: interior vertices
 
   FrontChoice(const Brancher& b, Kind k, unsigned alts) : Choice(b, alts), kind(k) {}
 
@@ -33,9 +33,6 @@ class FrontChoice : public Choice {
     for (int v : values) e << v;
     if (kind == Vertex)
       for (int v : corners) e << v;
-    e << interior << static_cast<int>(hexes.size());
-    for (const Hex& h : hexes)
-      for (int v : h) e << v;
   }
 };
 
@@ -48,6 +45,7 @@ class FrontBrancher : public Brancher {
   sym::SiblingPath explored_;  ///< with opt_.dominance: the explored siblings of the path
 
   const PartialMesh& mesh() const { return state_.mesh(); }
+  const prop::MeshState& mesh_state() const { return state_.state(); }
   bool complete() const {
     for (const auto& v : x_)
       if (!v.assigned()) return false;
@@ -78,29 +76,30 @@ class FrontBrancher : public Brancher {
 
   Brancher* copy(Space& home) override { return new (home) FrontBrancher(home, *this); }
 
-  // Every leaf of this brancher's tree is a failure (a solution is handed
-  // to the sink first), so there is always a choice to make.
-  bool status(const Space&) const override { return true; }
+  /// Whether the hexahedron under construction (if any) is complete and
+  /// folded: then the state is the whole partial mesh.
+  bool folded() const { return hex_ < 0 || mesh().num_hexes() > hex_; }
 
-  const Choice* choice(Space& home) override {
-    if (hex_ >= 0 && !complete()) return vertex_choice();
-    if (hex_ >= 0 && mesh().num_hexes() == hex_ && !state_.state().add_hex(home, labels()))
-      return new FrontChoice(*this, FrontChoice::Broken, 1);  // cannot happen: the rules check it
-    if (dominated()) return new FrontChoice(*this, FrontChoice::Dominated, 1);
-    if (mesh().front().size() == 0) return solution_choice();
-    return glue_choice(home);
+  // A choice is left unless the partial mesh is a mesh: no hexahedron under
+  // construction, or a complete one its fold propagator has folded
+  // (branchers/fold_hex.hpp), and an empty front. A mesh whose hexahedra
+  // hold the image of an explored sibling is dominated: its one choice fails.
+  bool status(const Space&) const override {
+    if (!folded()) return true;
+    return mesh().front().size() > 0 || dominated();
   }
 
-  const Choice* solution_choice() const {
-    auto* c = new FrontChoice(*this, FrontChoice::Solution, 1);
-    c->hexes = mesh().hexes();
-    c->interior = mesh().interior_used();
-    return c;
+  // Describes the next choice from the domains and the state; changes
+  // nothing (the state is folded: status() and the fold propagator see to it).
+  const Choice* choice(Space& home) override {
+    if (!folded()) return complete() ? new FrontChoice(*this, FrontChoice::Broken, 1) : vertex_choice();
+    if (dominated()) return new FrontChoice(*this, FrontChoice::Dominated, 1);
+    return glue_choice(home);
   }
 
   const Choice* glue_choice(Space& home) const {
     FrontState s{mesh()};
-    if (opt_.heuristic->needs_scores()) s.scores = state_.state().front_scores(home);
+    if (opt_.heuristic->needs_scores()) s.scores = mesh_state().front_scores(home);
     const int q = opt_.heuristic->select(s);
     auto* c = new FrontChoice(*this, FrontChoice::Glue, 1);
     c->hex = mesh().num_hexes();
@@ -132,39 +131,35 @@ class FrontBrancher : public Brancher {
   }
 
   const Choice* choice(const Space&, Archive& e) override {
-    int kind, hex, pos, nv, interior, nh;
+    int kind, hex, pos, nv;
     e >> kind >> hex >> pos >> nv;
     std::vector<int> values(nv);
     for (int& v : values) e >> v;
     Hex corners{};
     if (kind == FrontChoice::Vertex)
       for (int& v : corners) e >> v;
-    e >> interior >> nh;
-    std::vector<Hex> hexes(nh);
-    for (Hex& h : hexes)
-      for (int& v : h) e >> v;
     const unsigned alts = kind == FrontChoice::Vertex ? static_cast<unsigned>(nv) : 1u;
     auto* c = new FrontChoice(*this, static_cast<FrontChoice::Kind>(kind), alts);
     c->hex = hex;
     c->pos = pos;
     c->values = std::move(values);
     c->corners = corners;
-    c->interior = interior;
-    c->hexes = std::move(hexes);
     return c;
   }
 
   /// Glues hexahedron c.hex to the quad c.values[0..3], first folding in
-  /// hexahedron c.hex - 1 if this space has not (a replayed path).
+  /// hexahedron c.hex - 1 if this space has not (a replayed path), and posts
+  /// the new hexahedron's rules and its fold.
   ExecStatus glue(Space& home, const FrontChoice& c) {
-    if (c.hex > 0 && mesh().num_hexes() == c.hex - 1) {
+    if (c.hex > 0) {
       Hex prev;
       std::copy(c.values.begin() + 4, c.values.begin() + 12, prev.begin());
-      if (!state_.state().add_hex(home, prev)) return ES_FAILED;
+      if (!state_.ensure_folded(home, c.hex - 1, prev)) return ES_FAILED;
     }
     if (mesh().num_hexes() != c.hex || c.hex >= opt_.slots) return ES_FAILED;
     const prop::HexVars x = opt_.rules->start(home, state_, c.hex, {c.values[0], c.values[1], c.values[2], c.values[3]});
     if (home.failed()) return ES_FAILED;
+    GECODE_ES_CHECK(FoldHex::post(state_.post_home(home), x, state_, c.hex));
     for (int i = 0; i < 8; ++i) x_[i] = Int::IntView(x[i]);
     hex_ = c.hex;
     return ES_OK;
@@ -179,9 +174,6 @@ class FrontBrancher : public Brancher {
         if (c.hex != hex_) return ES_FAILED;
         if (opt_.dominance && a > 0) explore(c, a);
         return me_failed(x_[c.pos].eq(home, c.values[a])) ? ES_FAILED : ES_OK;
-      case FrontChoice::Solution:
-        opt_.sink->found(c.hexes, c.interior);
-        return ES_FAILED;
       case FrontChoice::Broken:
       case FrontChoice::Dominated:
         break;
@@ -218,9 +210,6 @@ class FrontBrancher : public Brancher {
         break;
       case FrontChoice::Vertex:
         o << "hex " << c.hex << " v" << c.pos << " = " << c.values[a];
-        break;
-      case FrontChoice::Solution:
-        o << "solution with " << c.hexes.size() << " hexahedra";
         break;
       case FrontChoice::Broken:
         o << "broken";

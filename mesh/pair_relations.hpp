@@ -24,7 +24,8 @@
 
 namespace hexcp {
 
-class PairRelations {
+/// The three relations, read-only: a view on rows that someone else owns.
+class PairRelationsView {
  public:
   enum Rel { E = 0, DQ = 1, DH = 2 };
 
@@ -33,31 +34,7 @@ class PairRelations {
   static std::size_t size_words(const Problem& pb) { return size_words(pb.labels(), pb.words()); }
 
   /// A view on `mem` (size_words(n, w) words): labels 0..n-1.
-  PairRelations(bits::Word* mem, int n, int w) : mem_(mem), n_(n), w_(w) {}
-
-  /// Sets labels 0..n-1 to the relations of the boundary alone: E = its
-  /// edges, D_Q = its quad diagonals, D_H empty (w must be pb.words()).
-  void init(const Problem& pb) {
-    for (int v = 0; v < n_; ++v) {
-      if (v < pb.labels()) {
-        bits::copy(a_row(v), pb.boundary_diagonals() + static_cast<std::size_t>(v) * w_, w_);
-        bits::copy(b_row(v), pb.boundary_edges() + static_cast<std::size_t>(v) * w_, w_);
-      } else {
-        bits::clear(a_row(v), 2 * w_);
-      }
-    }
-  }
-
-  /// The same from a list of quads over labels below n, for a caller
-  /// without a Problem (the shelling engine's surfaces).
-  void init(const std::vector<Quad>& quads) {
-    bits::clear(mem_, static_cast<int>(size_words(n_, w_)));
-    for (const Quad& q : quads)
-      for (int i = 0; i < 4; ++i) {
-        add_pair(E, q[i], q[(i + 1) & 3]);
-        if (i < 2) add_pair(DQ, q[i], q[i + 2]);
-      }
-  }
+  PairRelationsView(const bits::Word* mem, int n, int w) : mem_(mem), n_(n), w_(w) {}
 
   /// D_Q(v) | D_H(v): the labels that may not be at edge distance from v.
   const bits::Word* not_edge(int v) const { return mem_ + static_cast<std::size_t>(v) * 2 * w_; }
@@ -79,6 +56,51 @@ class PairRelations {
     for (int i = 0; i < w_; ++i) out[i] |= x[i] & ~y[i];
   }
 
+  /// Labels u such that (a, u) cannot be a pair of kind k in a new
+  /// hexahedron: for an edge, u in D_Q(a) or D_H(a); for a face diagonal,
+  /// u in E(a) or D_H(a); for an interior diagonal, u in E(a), D_Q(a) or
+  /// D_H(a) (no two hexahedra share an interior diagonal). ORed into out.
+  void forbidden_into(bits::Word* out, cube::PairKind k, int a) const {
+    if (k != cube::PairKind::FaceDiagonal) bits::or_into(out, not_edge(a), w_);
+    if (k != cube::PairKind::Edge) bits::or_into(out, not_face_diagonal(a), w_);
+  }
+
+ protected:
+  static constexpr int kA = 0, kB = 1;  ///< A(v) = D_Q | D_H, B(v) = E | D_H
+  const bits::Word* mem_;
+  int n_, w_;
+};
+
+/// The three relations on rows it may change (the owner's view).
+class PairRelations : public PairRelationsView {
+ public:
+  /// A view on `mem` (size_words(n, w) words): labels 0..n-1.
+  PairRelations(bits::Word* mem, int n, int w) : PairRelationsView(mem, n, w), wmem_(mem) {}
+
+  /// Sets labels 0..n-1 to the relations of the boundary alone: E = its
+  /// edges, D_Q = its quad diagonals, D_H empty (w must be pb.words()).
+  void init(const Problem& pb) {
+    for (int v = 0; v < n_; ++v) {
+      if (v < pb.labels()) {
+        bits::copy(a_row(v), pb.boundary_diagonals() + static_cast<std::size_t>(v) * w_, w_);
+        bits::copy(b_row(v), pb.boundary_edges() + static_cast<std::size_t>(v) * w_, w_);
+      } else {
+        bits::clear(a_row(v), 2 * w_);
+      }
+    }
+  }
+
+  /// The same from a list of quads over labels below n, for a caller
+  /// without a Problem (the shelling engine's surfaces).
+  void init(const std::vector<Quad>& quads) {
+    bits::clear(wmem_, static_cast<int>(size_words(n_, w_)));
+    for (const Quad& q : quads)
+      for (int i = 0; i < 4; ++i) {
+        add_pair(E, q[i], q[(i + 1) & 3]);
+        if (i < 2) add_pair(DQ, q[i], q[i + 2]);
+      }
+  }
+
   /// Adds the 28 pairs of hexahedron h (its labels must be below n).
   void add_hex(const Hex& h) {
     for (int i = 0; i < 8; ++i)
@@ -96,25 +118,14 @@ class PairRelations {
     if (r != DQ) set_pair(kB, a, b);
   }
 
-  /// Labels u such that (a, u) cannot be a pair of kind k in a new
-  /// hexahedron: for an edge, u in D_Q(a) or D_H(a); for a face diagonal,
-  /// u in E(a) or D_H(a); for an interior diagonal, u in E(a), D_Q(a) or
-  /// D_H(a) (no two hexahedra share an interior diagonal). ORed into out.
-  void forbidden_into(bits::Word* out, cube::PairKind k, int a) const {
-    if (k != cube::PairKind::FaceDiagonal) bits::or_into(out, not_edge(a), w_);
-    if (k != cube::PairKind::Edge) bits::or_into(out, not_face_diagonal(a), w_);
-  }
-
  private:
-  static constexpr int kA = 0, kB = 1;  ///< A(v) = D_Q | D_H, B(v) = E | D_H
-  bits::Word* a_row(int v) { return mem_ + static_cast<std::size_t>(v) * 2 * w_; }
+  bits::Word* a_row(int v) { return wmem_ + static_cast<std::size_t>(v) * 2 * w_; }
   bits::Word* b_row(int v) { return a_row(v) + w_; }
   void set_pair(int which, int a, int b) {
-    bits::set(mem_ + (static_cast<std::size_t>(a) * 2 + which) * w_, b);
-    bits::set(mem_ + (static_cast<std::size_t>(b) * 2 + which) * w_, a);
+    bits::set(wmem_ + (static_cast<std::size_t>(a) * 2 + which) * w_, b);
+    bits::set(wmem_ + (static_cast<std::size_t>(b) * 2 + which) * w_, a);
   }
-  bits::Word* mem_;
-  int n_, w_;
+  bits::Word* wmem_;
 };
 
 }  // namespace hexcp

@@ -88,7 +88,7 @@ class ModelRules : public SharedHandle::Object, public branch::HexRules {
 
 }  // namespace
 
-HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink) : pb_(&pb) {
+HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt) : pb_(&pb) {
   const RuleSet rules = resolve_rules(pb, opt);
   bool ok = false;
   auto* state = new (*this) prop::MeshState(*this, pb, rules.parts, &ok);
@@ -109,7 +109,6 @@ HexSpace::HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionS
   bo.builtin_precedence = rules.has("fresh-label-precedence");
   bo.vertex_order = branch::find_vertex_order(rules.vertex_order);
   bo.value_order = branch::find_value_order(rules.value_order);
-  bo.sink = &sink;
   bo.rules = book;
   bo.slots = pb.slots();
   bo.dominance = book->dominance();
@@ -133,7 +132,7 @@ IntVarArgs HexSpace::glue(const prop::Glued& g) {
 }
 
 bool HexSpace::fold(const Hex& h) {
-  if (state_.state().add_hex(*this, h)) return true;
+  if (state_.ensure_folded(*this, mesh().num_hexes(), h)) return true;
   fail();
   return false;
 }

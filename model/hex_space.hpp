@@ -30,7 +30,7 @@ class HexSpace : public Gecode::Space {
 
  public:
   /// Posts the model. Throws InputError for an unknown front heuristic.
-  HexSpace(const Problem& pb, const ModelOptions& opt, branch::SolutionSink& sink);
+  HexSpace(const Problem& pb, const ModelOptions& opt);
   HexSpace(HexSpace& s);
   Gecode::Space* copy() override;
 

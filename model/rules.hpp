@@ -81,7 +81,7 @@ using RuleData = std::shared_ptr<const void>;
 struct RulePost {
   Gecode::Home home;
   const prop::HexVars& x;
-  const prop::MeshStateHandle& state;
+  const prop::MeshStateView& state;
   int hex;
   const Problem& pb;
   const void* data;

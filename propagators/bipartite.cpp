@@ -10,7 +10,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-Bipartite::Bipartite(Home home, const HexVars& x, const MeshStateHandle& s, int hex) : HexRule(home, x, s, hex) {
+Bipartite::Bipartite(Home home, const HexVars& x, const MeshStateView& s, int hex) : HexRule(home, x, s, hex) {
   // The class of v0..v3 (a front quad) is handled by glued().
   const ColourClasses& cc = s.mesh().colours();
   cls_[0] = cc.class_of(x[0].val());
@@ -30,7 +30,7 @@ Bipartite::Bipartite(Space& home, Bipartite& p) : HexRule(home, p), applied_(p.a
   std::copy(p.off_, p.off_ + applied_, off_);
 }
 
-ExecStatus Bipartite::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus Bipartite::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   // With one class (a connected boundary, or classes merged), glued() has
   // done all there is to do: every used label is in v0's class, and fresh
   // labels fit any position.

@@ -47,7 +47,7 @@ class Bipartite : public HexRule {
  protected:
   int applied_ = 0;       ///< classes applied so far
   int cls_[8], off_[8];   ///< each with the colour position 0 has in it
-  Bipartite(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  Bipartite(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Bipartite(Gecode::Space& home, Bipartite& p);
   Gecode::ExecStatus filter(Gecode::Space& home) override;
   /// The classes met by the fixed vertices; false on a colour conflict.
@@ -57,7 +57,7 @@ class Bipartite : public HexRule {
   /// v4..v7 cannot take the labels of v0's class with the wrong colour
   /// (v0..v3 = g lie on a front quad: one class), ORed into `forb`.
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   /// Sound for balls, and for any domain whose boundary is bipartite (see
   /// above); unsound where the boundary is not bipartite.

@@ -5,7 +5,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-ExecStatus BoundaryLexLeader::post(Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
+ExecStatus BoundaryLexLeader::post(Home home, const prop::HexVars& x, const prop::MeshStateView& s, int hex,
                                    const sym::BoundarySymmetry* sym) {
   (void)new (home) BoundaryLexLeader(home, x, s, hex, sym);
   return ES_OK;

@@ -26,7 +26,7 @@ namespace hexcp::prop {
 class BoundaryLexLeader : public prop::HexRule {
  protected:
   const sym::BoundarySymmetry* sym_;
-  BoundaryLexLeader(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
+  BoundaryLexLeader(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateView& s, int hex,
                     const sym::BoundarySymmetry* sym)
       : HexRule(home, x, s, hex), sym_(sym) {}
   BoundaryLexLeader(Gecode::Space& home, BoundaryLexLeader& p) : HexRule(home, p), sym_(p.sym_) {}
@@ -34,7 +34,7 @@ class BoundaryLexLeader : public prop::HexRule {
   Gecode::ExecStatus check_complete(Gecode::Space& home) override;
 
  public:
-  static Gecode::ExecStatus post(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateHandle& s, int hex,
+  static Gecode::ExecStatus post(Gecode::Home home, const prop::HexVars& x, const prop::MeshStateView& s, int hex,
                                  const sym::BoundarySymmetry* sym);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };

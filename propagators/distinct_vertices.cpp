@@ -12,7 +12,7 @@ void DistinctVertices::glued(const PartialMesh& m, const Glued& g, GluedRows for
     for (int v : g) bits::set(forb + static_cast<std::size_t>(j) * m.words(), v);
 }
 
-ExecStatus DistinctVertices::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus DistinctVertices::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) DistinctVertices(home, x, s, hex);
   return ES_OK;
 }

@@ -31,7 +31,7 @@ class DistinctVertices : public HexRule {
  public:
   /// v4..v7 cannot take the labels of v0..v3 = g: ORed into `forb`.
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };
 

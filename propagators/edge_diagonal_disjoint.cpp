@@ -15,7 +15,7 @@ void EdgeDiagonalDisjoint::glued(const PartialMesh& m, const Glued& g, GluedRows
   for (int j = 4; j < 8; ++j) glued_relation_forbidden(m, g, j, forb + static_cast<std::size_t>(j - 4) * m.words());
 }
 
-ExecStatus EdgeDiagonalDisjoint::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus EdgeDiagonalDisjoint::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) EdgeDiagonalDisjoint(home, x, s, hex);
   return ES_OK;
 }
@@ -24,7 +24,7 @@ Propagator* EdgeDiagonalDisjoint::copy(Space& home) { return new (home) EdgeDiag
 
 ExecStatus EdgeDiagonalDisjoint::filter(Space& home) {
   const PartialMesh& m = mesh();
-  const PairRelations rel = m.relations();
+  const PairRelationsView rel = m.relations();
   const int w = m.words(), n = m.label_limit();
   // Stack rows, not a Region: a Region takes a lock on Gecode's global
   // pool, which serialises parallel workers. kinds[k]: the labels that

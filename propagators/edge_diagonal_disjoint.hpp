@@ -35,7 +35,7 @@ class EdgeDiagonalDisjoint : public HexRule {
  public:
   /// The labels v4..v7 cannot take given v0..v3 = g, ORed into `forb`.
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };
 

@@ -52,7 +52,7 @@ std::array<GluedDiagonal, 2> glued_diagonals_at(int u) {
 
 }  // namespace
 
-FaceMatch::FaceMatch(Home home, const HexVars& x, const MeshStateHandle& s, int hex)
+FaceMatch::FaceMatch(Home home, const HexVars& x, const MeshStateView& s, int hex)
     : HexRule(home, x, s, hex, Int::PC_INT_DOM), done_(glued_diagonals()) {}
 
 void FaceMatch::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
@@ -82,7 +82,7 @@ FaceMatch::FaceMatch(Space& home, FaceMatch& p)
   std::copy(p.size_, p.size_ + 8, size_);
 }
 
-ExecStatus FaceMatch::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus FaceMatch::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) FaceMatch(home, x, s, hex);
   return ES_OK;
 }
@@ -109,7 +109,7 @@ ExecStatus FaceMatch::fixed_diagonal(Space& home, int f, int d, bool* changed) {
     resolved_ |= 1u << f;
     return ES_OK;
   }
-  const PairRelations rel = m.relations();
+  const PairRelationsView rel = m.relations();
   if (rel.has(PairRelations::DQ, a, c)) return ES_FAILED;  // a closed quad
   // A new face: its other diagonal is no quad diagonal.
   for (int side = 0; side < 2; ++side) {

@@ -41,7 +41,7 @@ class FaceMatch : public HexRule {
   unsigned new_sides_ = 0; ///< (2 * face + side): a new face's other diagonal handled from that side
   unsigned checked_ = 0;   ///< directed diagonals checked against the domain sizes below
   std::uint16_t size_[8] = {};  ///< domain sizes at the start of the last run
-  FaceMatch(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  FaceMatch(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   FaceMatch(Gecode::Space& home, FaceMatch& p);
   Gecode::ExecStatus filter(Gecode::Space& home) override;
   /// Diagonal d (0 or 1) of face f, both ends fixed.
@@ -55,7 +55,7 @@ class FaceMatch : public HexRule {
   /// whose side at the face's other glued vertex is another label: ORed
   /// into `forb`.
   static void glued(const PartialMesh& m, const Glued& g, GluedRows forb);
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
 };

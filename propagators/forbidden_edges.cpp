@@ -7,7 +7,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-ExecStatus ForbiddenEdges::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex,
+ExecStatus ForbiddenEdges::post(Home home, const HexVars& x, const MeshStateView& s, int hex,
                                 const LabelPairs& pairs) {
   (void)new (home) ForbiddenEdges(home, x, s, hex, pairs);
   return ES_OK;

@@ -27,13 +27,13 @@ using LabelPairs = std::vector<std::pair<int, int>>;
 class ForbiddenEdges : public HexRule {
  protected:
   const LabelPairs* pairs_;  ///< owned by the caller, outlives the search
-  ForbiddenEdges(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex, const LabelPairs& pairs)
+  ForbiddenEdges(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex, const LabelPairs& pairs)
       : HexRule(home, x, s, hex), pairs_(&pairs) {}
   ForbiddenEdges(Gecode::Space& home, ForbiddenEdges& p) : HexRule(home, p), pairs_(p.pairs_) {}
   Gecode::ExecStatus filter(Gecode::Space& home) override;
 
  public:
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex,
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex,
                                  const LabelPairs& pairs);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };

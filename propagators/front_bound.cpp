@@ -10,7 +10,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-FrontBound::FrontBound(Home home, const HexVars& x, const MeshStateHandle& s, int hex, int slots, bool bound)
+FrontBound::FrontBound(Home home, const HexVars& x, const MeshStateView& s, int hex, int slots, bool bound)
     : HexRule(home, x, s, hex), bound_(bound), slots_(slots) {}
 
 FrontBound::FrontBound(Space& home, FrontBound& p) : HexRule(home, p), bound_(p.bound_), slots_(p.slots_) {}
@@ -21,7 +21,7 @@ long FrontBound::least_closing(int front, int after, bool bound) {
   return (front + 6 - most + 1) / 2;  // F + 6 - 2c <= most
 }
 
-ExecStatus FrontBound::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex, int slots,
+ExecStatus FrontBound::post(Home home, const HexVars& x, const MeshStateView& s, int hex, int slots,
                             bool bound) {
   // Face 0 always closes the glued quad: if one closing face is enough, the
   // rule has nothing to do for this hexahedron.

@@ -36,7 +36,7 @@ class FrontBound : public HexRule {
  protected:
   bool bound_;  ///< the front bound too (else only the limit)
   int slots_;
-  FrontBound(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex, int slots, bool bound);
+  FrontBound(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex, int slots, bool bound);
   FrontBound(Gecode::Space& home, FrontBound& p);
   Gecode::ExecStatus filter(Gecode::Space& home) override;
   /// Whether face f is known to close a front quad (1), to be new (0), or
@@ -51,7 +51,7 @@ class FrontBound : public HexRule {
   static long least_closing(int front, int after, bool bound);
   /// `slots`: the most hexahedra a mesh may have; `bound`: the front bound
   /// as well as the limit.
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex,
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex,
                                  int slots, bool bound);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };

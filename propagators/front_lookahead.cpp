@@ -5,7 +5,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-ExecStatus FrontLookahead::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus FrontLookahead::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) FrontLookahead(home, x, s, hex);
   return ES_OK;
 }

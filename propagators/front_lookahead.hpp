@@ -23,13 +23,13 @@ namespace hexcp::prop {
 
 class FrontLookahead : public HexRule {
  protected:
-  FrontLookahead(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex)
+  FrontLookahead(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex)
       : HexRule(home, x, s, hex, Gecode::PC_GEN_NONE) {}
   FrontLookahead(Gecode::Space& home, FrontLookahead& p) : HexRule(home, p) {}
   Gecode::ExecStatus filter(Gecode::Space& home) override;
 
  public:
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   Gecode::ExecStatus propagate(Gecode::Space& home, const Gecode::ModEventDelta& med) override;
 };

@@ -13,7 +13,7 @@ long FrontVertexBound::least_hexes(const Front& front, int labels) {
   return (need + 7) / 8;
 }
 
-ExecStatus FrontVertexBound::post(Home home, const MeshStateHandle& s, int hex, int slots) {
+ExecStatus FrontVertexBound::post(Home home, const MeshStateView& s, int hex, int slots) {
   const long left = slots - hex;
   // need(a) <= d(a) and the d(a) sum to 4 F: nothing to count while 4 F <= 8 left.
   if (s.mesh().front().size() <= 2 * left) return ES_OK;

@@ -58,7 +58,7 @@ class FrontVertexBound {
   /// scratch (the rule reads the state's running sum, MeshState::front_need).
   static long least_hexes(const Front& front, int labels);
   /// Fails if hexahedra hex..slots-1 cannot close the front of s.
-  static Gecode::ExecStatus post(Gecode::Home home, const MeshStateHandle& s, int hex, int slots);
+  static Gecode::ExecStatus post(Gecode::Home home, const MeshStateView& s, int hex, int slots);
 };
 
 }  // namespace hexcp::prop

@@ -6,7 +6,7 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-HexRule::HexRule(Home home, const HexVars& x, const MeshStateHandle& s, int hex, PropCond pc)
+HexRule::HexRule(Home home, const HexVars& x, const MeshStateView& s, int hex, PropCond pc)
     : Propagator(home), state_(s), hex_(hex), pc_(pc) {
   for (int i = 0; i < 8; ++i) {
     x_[i] = Int::IntView(x[i]);

@@ -47,7 +47,7 @@ struct Soundness {
 class HexRule : public Gecode::Propagator {
  protected:
   Gecode::Int::IntView x_[8];
-  MeshStateHandle state_;
+  MeshStateView state_;
   int hex_;  ///< the index of this hexahedron: the state holds hexahedra 0..hex_-1
   Gecode::PropCond pc_;
 
@@ -56,7 +56,7 @@ class HexRule : public Gecode::Propagator {
   /// fixpoint or return ES_NOFIX, so that propagation reaches the same
   /// fixpoint whatever the order of events).
   /// pc = PC_GEN_NONE: no subscription (a rule that runs once).
-  HexRule(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex,
+  HexRule(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex,
           Gecode::PropCond pc = Gecode::Int::PC_INT_VAL);
   HexRule(Gecode::Space& home, HexRule& p);
 

@@ -19,13 +19,13 @@ inline bool note(ModEvent me, bool* changed) {
 
 }  // namespace
 
-InteriorPrecedence::InteriorPrecedence(Home home, const HexVars& x, const MeshStateHandle& s, int hex)
+InteriorPrecedence::InteriorPrecedence(Home home, const HexVars& x, const MeshStateView& s, int hex)
     : HexRule(home, x, s, hex, Int::PC_INT_BND), first_fresh_(s.mesh().labels_used()) {}
 
 InteriorPrecedence::InteriorPrecedence(Space& home, InteriorPrecedence& p)
     : HexRule(home, p), first_fresh_(p.first_fresh_) {}
 
-ExecStatus InteriorPrecedence::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus InteriorPrecedence::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) InteriorPrecedence(home, x, s, hex);
   return ES_OK;
 }
@@ -63,7 +63,7 @@ ExecStatus InteriorPrecedence::filter(Space& home) {
   return changed ? ES_NOFIX : ES_FIX;
 }
 
-void post_gecode_precedence(Home home, const HexVars& x, const MeshStateHandle& s) {
+void post_gecode_precedence(Home home, const HexVars& x, const MeshStateView& s) {
   const int f0 = s.mesh().labels_used(), end = std::min(f0 + 4, s.mesh().label_limit());
   if (end - f0 < 2) return;
   IntArgs c(end - f0);

@@ -34,7 +34,7 @@ namespace hexcp::prop {
 
 using prop::HexRule;
 using prop::HexVars;
-using prop::MeshStateHandle;
+using prop::MeshStateView;
 
 /// The label a new interior vertex takes: one more than the largest label
 /// used so far.
@@ -55,20 +55,20 @@ class FreshLabels {
 class InteriorPrecedence : public HexRule {
  protected:
   int first_fresh_;
-  InteriorPrecedence(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  InteriorPrecedence(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   InteriorPrecedence(Gecode::Space& home, InteriorPrecedence& p);
   Gecode::ExecStatus filter(Gecode::Space& home) override;
   /// A fixed fresh label f0 + t at position j: t earlier positions fresh.
   Gecode::ExecStatus need_earlier(Gecode::Space& home, int j, int maybe, bool* changed);
 
  public:
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };
 
 /// Posts Gecode's precede() over v4..v7 of the hexahedron under construction
 /// with the fresh labels f0 = s.mesh().labels_used(), f0 + 1, ... (those in
 /// the label universe).
-void post_gecode_precedence(Gecode::Home home, const HexVars& x, const MeshStateHandle& s);
+void post_gecode_precedence(Gecode::Home home, const HexVars& x, const MeshStateView& s);
 
 }  // namespace hexcp::prop

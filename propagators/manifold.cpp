@@ -54,7 +54,7 @@ void Manifold::glued(const PartialMesh& m, const Glued& g, GluedRows forb) {
   }
 }
 
-ExecStatus Manifold::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus Manifold::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) Manifold(home, x, s, hex);
   return ES_OK;
 }

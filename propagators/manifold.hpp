@@ -69,7 +69,7 @@ class Manifold : public HexRule {
   /// Whether folding the complete hexahedron h into m closes a vertex or
   /// an edge whose link or fan is pinched.
   static bool closes_pinch(const PartialMesh& m, const Hex& h);
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
 };
 

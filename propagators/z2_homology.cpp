@@ -9,7 +9,7 @@ namespace hexcp::prop {
 
 Z2Homology::Z2Homology(Space& home, Z2Homology& p) : HexRule(home, p), checked_(p.checked_) {}
 
-ExecStatus Z2Homology::post(Home home, const HexVars& x, const MeshStateHandle& s, int hex) {
+ExecStatus Z2Homology::post(Home home, const HexVars& x, const MeshStateView& s, int hex) {
   (void)new (home) Z2Homology(home, x, s, hex);
   return ES_OK;
 }
@@ -37,7 +37,7 @@ ExecStatus Z2Homology::filter(Space& home) {
   const bool complete = all_fixed();
   if ((mask & ~checked_) == 0 && !complete) return ES_FIX;
   checked_ = mask;
-  MeshState& st = state_.state();
+  const MeshState& st = state_.state();
   bits::Word* scratch = st.scratch(home, m.cycles().scratch_words(count));
   Z2Reduction r;
   if (m.cycles().closes_odd_cycle(fresh, count, scratch, complete ? &r : nullptr)) return ES_FAILED;

@@ -44,7 +44,7 @@ class Z2Homology : public HexRule {
   Gecode::ExecStatus filter(Gecode::Space& home) override;
 
  public:
-  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateHandle& s, int hex);
+  static Gecode::ExecStatus post(Gecode::Home home, const HexVars& x, const MeshStateView& s, int hex);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   /// Sound when H2(domain; Z2) = 0: for balls, and where no component of
   /// the boundary encloses another; unsound where one does.

@@ -5,6 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "model/hex_space.hpp"
+
 namespace hexcp::detail {
 
 void Path::push(unsigned alternative, const Gecode::Archive& choice) {
@@ -14,7 +16,7 @@ void Path::push(unsigned alternative, const Gecode::Archive& choice) {
   ++depth;
 }
 
-Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths,
+Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths, SolutionSink& sink,
                  const std::function<bool(const Gecode::Search::Statistics&)>& should_stop) {
   Expansion res;
   struct Item {
@@ -30,8 +32,10 @@ Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths,
     open.pop_front();
     ++res.stats.node;
     res.stats.depth = std::max<unsigned long>(res.stats.depth, it.path.depth);
-    if (it.space->status(res.stats) != Gecode::SS_BRANCH) {  // failed (solutions fail too)
-      ++res.stats.fail;
+    const Gecode::SpaceStatus status = it.space->status(res.stats);
+    if (status != Gecode::SS_BRANCH) {  // a leaf: a failure or a mesh
+      if (status == Gecode::SS_FAILED) ++res.stats.fail;
+      else sink.found(static_cast<const HexSpace&>(*it.space));
       delete it.space;
       continue;
     }
@@ -43,10 +47,8 @@ Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths,
       Gecode::Space* c = a + 1 < alts ? it.space->clone() : it.space;
       c->commit(*ch, a);
       if (c->failed()) {
-        // Failed by the commit itself (the brancher's solution and fail
-        // choices do this): a leaf, counted now. It must not become a
-        // subproblem, whose replay would commit the choice again and, for a
-        // solution, report it twice.
+        // Failed by the commit itself (the brancher's failing choices do
+        // this): a leaf, counted now, not a subproblem.
         ++res.stats.node;
         ++res.stats.fail;
         res.stats.depth = std::max<unsigned long>(res.stats.depth, it.path.depth + 1);

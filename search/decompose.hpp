@@ -23,6 +23,7 @@
 #include <gecode/search.hh>
 
 #include "mesh/types.hpp"
+#include "search/solution_sink.hpp"
 
 namespace hexcp::detail {
 
@@ -45,10 +46,10 @@ struct Expansion {
   bool stopped = false;              ///< should_stop() said so
 };
 
-/// Breadth-first expansion of `root` (taken over) to at least `target`
-/// open nodes. Solutions met on the way go to the model's sink. Asks
+/// Breadth-first expansion of `root` (a HexSpace, taken over) to at least
+/// `target` open nodes. Solutions met on the way go to `sink`. Asks
 /// `should_stop` every 1024 expansions.
-Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths,
+Expansion expand(Gecode::Space* root, std::size_t target, bool keep_paths, SolutionSink& sink,
                  const std::function<bool(const Gecode::Search::Statistics&)>& should_stop);
 
 /// The subproblem at `path`, made from `start` (a clone of the root, taken

@@ -45,7 +45,7 @@ DecomposedJob::DecomposedJob(const Problem& pb, const ModelOptions& model, const
     : pb_(pb), model_(model), opt_(opt), cb_(on_solution), root_(make_root()) {}
 
 std::unique_ptr<Gecode::Space> DecomposedJob::make_root() const {
-  std::unique_ptr<Gecode::Space> root(new HexSpace(pb_, model_, sink_));
+  std::unique_ptr<Gecode::Space> root(new HexSpace(pb_, model_));
   std::vector<Solution> none;
   SubproblemSink::collect_into(&none);
   (void)root->status();  // a failed root has no subproblems
@@ -105,7 +105,7 @@ bool DecomposedJob::make_plan(unsigned workers, DriverStop& stop) {
   } else {
     SubproblemSink::collect_into(&plan_.solutions);
     Gecode::Search::Options so;
-    Expansion ex = expand(root_->clone(), split_target(opt_, workers), true,
+    Expansion ex = expand(root_->clone(), split_target(opt_, workers), true, sink_,
                           [&](const Gecode::Search::Statistics& s) { return stop.stop(s, so); });
     SubproblemSink::collect_into(nullptr);
     for (OpenNode& n : ex.open) delete n.space;
@@ -141,7 +141,7 @@ bool DecomposedJob::solve(std::uint64_t id, const Path& path, Gecode::Space& roo
   } reset;
   s = replay(s, path);
   Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(s), subproblem_options(opt_, stop));
-  while (HexSpace* sol = engine.next()) delete sol;
+  deliver_all(engine, sink_);
   const Gecode::Search::Statistics es = engine.statistics();
   stop.discard();
   r->nodes = engine_nodes(es);
@@ -218,7 +218,7 @@ SearchStats DecomposedJob::totals() const {
   SearchStats st;
   st.solutions = solutions_;
   st.nodes = nodes_;
-  st.failures = failures_ >= solutions_ ? failures_ - solutions_ : failures_;
+  st.failures = failures_;
   st.propagations = propagations_;
   st.max_depth = depth_;
   st.min_hexes_found = min_hexes_;

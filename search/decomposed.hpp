@@ -19,8 +19,9 @@ namespace hexcp::detail {
 
 /// The model's sink in a decomposed search: collects the solutions of the
 /// subproblem being solved on this thread (or of the expansion).
-class SubproblemSink : public branch::SolutionSink {
+class SubproblemSink : public SolutionSink {
  public:
+  using SolutionSink::found;
   void found(const std::vector<Hex>& hexes, int interior) override;
   /// Where this thread's solutions go, until reset.
   static void collect_into(std::vector<Solution>* target);

@@ -77,14 +77,14 @@ class OpenNodes {
 /// Solves open nodes with sequential DFS engines until none is left; adds
 /// what it explored to `mine`.
 void solve_open_nodes(OpenNodes& open, const Gecode::Search::Options& base, DriverStop& stop,
-                      Gecode::Search::Statistics* mine) {
+                      SolutionSink& sink, Gecode::Search::Statistics* mine) {
   OpenNodes::Item it;
   while (open.take(&it)) {
     Gecode::Search::Options o = base;
     o.threads = 1;
     o.clone = false;
     Gecode::DFS<HexSpace> engine(static_cast<HexSpace*>(it.space), o);
-    while (HexSpace* sol = engine.next()) delete sol;
+    detail::deliver_all(engine, sink);
     const Gecode::Search::Statistics es = engine.statistics();
     stop.retire(es);
     mine->node += detail::engine_nodes(es);
@@ -103,10 +103,10 @@ void solve_open_nodes(OpenNodes& open, const Gecode::Search::Options& base, Driv
 /// (never more than there are subproblems). The subtrees partition the
 /// tree, so every solution is found exactly once.
 EngineResult split_search(HexSpace* root, const Gecode::Search::Options& base,
-                          const SearchOptions& opt, unsigned threads, DriverStop& stop) {
+                          const SearchOptions& opt, unsigned threads, DriverStop& stop, Collector& col) {
   EngineResult res;
   detail::Expansion ex = detail::expand(
-      root, split_target(opt, threads), false,
+      root, split_target(opt, threads), false, col,
       [&](const Gecode::Search::Statistics& s) { return stop.stop(s, base); });
   res.stats = ex.stats;
   OpenNodes open(ex);
@@ -116,7 +116,7 @@ EngineResult split_search(HexSpace* root, const Gecode::Search::Options& base,
       team,
       [&](unsigned) {
         Gecode::Search::Statistics mine;
-        solve_open_nodes(open, base, stop, &mine);
+        solve_open_nodes(open, base, stop, col, &mine);
         open.add(mine, &res.stats);
       },
       [&] { open.halt(); });
@@ -127,12 +127,9 @@ EngineResult split_search(HexSpace* root, const Gecode::Search::Options& base,
 /// One engine over the whole tree: Gecode's sequential DFS, or with several
 /// threads its work-stealing parallel DFS (the fixed copy: see
 /// search/gecode_par/fixed_dfs.hpp).
-EngineResult whole_tree_search(HexSpace* root, const Gecode::Search::Options& so) {
+EngineResult whole_tree_search(HexSpace* root, const Gecode::Search::Options& so, Collector& col) {
   gecode_par::FixedDFS<HexSpace> engine(root, so);
-  // Every solution is taken by the collector inside the search, so the
-  // engine itself returns none; next() returns null when the tree is
-  // exhausted or the search is stopped.
-  while (HexSpace* sol = engine.next()) delete sol;
+  detail::deliver_all(engine, col);
   EngineResult r;
   r.stats = engine.statistics();
   r.stopped = engine.stopped();
@@ -182,15 +179,15 @@ SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const Se
       on_progress(p);
     };
     detail::ProgressReporter reporter(on_progress ? opt.progress_every_s : 0, report);
-    auto* root = new HexSpace(pb, model, col);
+    auto* root = new HexSpace(pb, model);
     if (threads == 1 || opt.parallel == ParallelMode::GecodeStealing) {
       if (threads > 1) st.engine = "gecode";
       const auto before = prop::MeshState::copies();
-      r = whole_tree_search(root, so);
+      r = whole_tree_search(root, so, col);
       count_state_copies(before, threads, &st);
     } else {
       st.engine = "threads";
-      r = split_search(root, so, opt, threads, stop);
+      r = split_search(root, so, opt, threads, stop, col);
       st.subproblems = r.subproblems;
       st.threads = static_cast<unsigned>(
           std::max<std::size_t>(1, std::min<std::size_t>(threads, r.subproblems)));
@@ -201,7 +198,7 @@ SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const Se
   st.complete = !r.stopped;
   st.interrupted = stop.interrupted();
   st.nodes = r.stats.node;
-  st.failures = r.stats.fail >= st.solutions ? r.stats.fail - st.solutions : r.stats.fail;
+  st.failures = r.stats.fail;
   st.max_depth = r.stats.depth;
   st.propagations = r.stats.propagate;
   st.min_hexes_found = col.min_hexes();
@@ -210,6 +207,10 @@ SearchStats run_in_memory(const Problem& pb, const ModelOptions& model, const Se
 }
 
 }  // namespace
+
+void SolutionSink::found(const HexSpace& solution) {
+  found(solution.mesh().hexes(), solution.mesh().interior_used());
+}
 
 SearchStats run_search(const Problem& pb, const ModelOptions& model, const SearchOptions& opt,
                        const SolutionCallback& on_solution, const ProgressCallback& on_progress) {

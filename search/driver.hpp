@@ -2,9 +2,9 @@
 // parallel search (several threads), the decomposed search with a journal
 // (resumable) and its MPI version.
 //
-// Solutions are handed to a thread-safe collector from inside the search
-// (the front brancher's solution choice), counted in 64 bits, and passed to
-// a callback under a lock. A Stop object ends the search on an interrupt
+// Every engine returns solved spaces (meshes); each is handed to a
+// thread-safe collector (search/solution_sink.hpp), counted in 64 bits, and
+// passed to a callback under a lock. A Stop object ends the search on an interrupt
 // (SIGINT/SIGTERM), a solution limit or a time limit; the result says
 // whether the search was complete.
 #pragma once
@@ -80,7 +80,7 @@ struct SearchStats {
   bool complete = false;   ///< the whole tree was explored
   bool interrupted = false;
   std::uint64_t nodes = 0;
-  std::uint64_t failures = 0;  ///< failed nodes, not counting solution leaves
+  std::uint64_t failures = 0;  ///< failed nodes (a solution is a node, not a failure)
   std::uint64_t max_depth = 0;
   std::uint64_t propagations = 0;
   double time_s = 0;

@@ -1,6 +1,7 @@
 // hexcp — search: parts shared by the engines of the driver (internal).
 //
-// Collector: the thread-safe sink of the in-memory searches. DriverStop:
+// deliver_all: every solution an engine returns, to a sink. Collector: the
+// thread-safe sink of the in-memory searches. DriverStop:
 // the Gecode stop object of every engine (interrupt, time limit, a halt
 // flag) that also keeps per-worker node counts for progress reports.
 // SubproblemSink: the sink of the decomposed searches, which gathers the
@@ -21,6 +22,7 @@
 #include <gecode/search.hh>
 
 #include "search/driver.hpp"
+#include "search/solution_sink.hpp"
 
 namespace hexcp::detail {
 
@@ -38,11 +40,22 @@ inline std::uint64_t engine_nodes(const Gecode::Search::Statistics& s) {
   return s.node == 0 && s.fail > 0 ? 1 : s.node;
 }
 
+/// Hands every mesh the engine returns (a solved space) to the sink, until
+/// the engine has none left or is stopped.
+template <class Engine>
+void deliver_all(Engine& engine, SolutionSink& sink) {
+  while (HexSpace* solution = engine.next()) {
+    sink.found(*solution);
+    delete solution;
+  }
+}
+
 /// Counts solutions in 64 bits and passes them to the callback under a lock.
-class Collector : public branch::SolutionSink {
+class Collector : public SolutionSink {
  public:
   Collector(std::uint64_t limit, const SolutionCallback& cb) : limit_(limit), cb_(cb) {}
 
+  using SolutionSink::found;
   void found(const std::vector<Hex>& hexes, int interior) override {
     std::lock_guard<std::mutex> lock(m_);
     if (limit_ && count_ >= limit_) return;

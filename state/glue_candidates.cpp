@@ -13,7 +13,7 @@ std::array<int, 4> glued_labels(const PartialMesh& m, int i) {
 }
 
 void glued_relation_forbidden(const PartialMesh& m, const std::array<int, 4>& g, int j, bits::Word* out) {
-  const PairRelations r = m.relations();
+  const PairRelationsView r = m.relations();
   for (int i = 0; i < 4; ++i) r.forbidden_into(out, cube::kind[i][j], g[i]);
 }
 
@@ -23,7 +23,7 @@ namespace {
 /// vertex v(4+k) is joined by an edge to v(k), by face diagonals to v(k+1)
 /// and v(k+3), by an interior diagonal to v(k+2) (indices mod 4).
 std::array<int, 4> one_word(const PartialMesh& m, const std::array<int, 4>& fixed, int limit) {
-  const PairRelations r = m.relations();
+  const PairRelationsView r = m.relations();
   bits::Word a[4], b[4], self = 0;
   for (int i = 0; i < 4; ++i) {
     a[i] = *r.not_edge(fixed[i]);

@@ -1,4 +1,4 @@
-// hexcp — propagators: the partial-mesh state of a space.
+// hexcp — state: the partial-mesh state of a space.
 #include "state/mesh_state.hpp"
 
 #include <algorithm>
@@ -73,7 +73,7 @@ bool MeshState::add_hex(Gecode::Space& home, const Hex& h) {
   return true;
 }
 
-long MeshState::front_need(Gecode::Space& home) {
+long MeshState::front_need(Gecode::Space& home) const {
   if (needed_) return need_sum_;
   SpaceArena arena(home);
   need_.resize(arena, mesh_.labels_used());
@@ -86,7 +86,7 @@ long MeshState::front_need(Gecode::Space& home) {
   return need_sum_;
 }
 
-const GlueScore* MeshState::front_scores(Gecode::Space& home) {
+const GlueScore* MeshState::front_scores(Gecode::Space& home) const {
   if (scored_) return scores_.data();
   SpaceArena arena(home);
   const Front& f = mesh_.front();
@@ -96,7 +96,7 @@ const GlueScore* MeshState::front_scores(Gecode::Space& home) {
   return scores_.data();
 }
 
-void MeshState::keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r) {
+void MeshState::keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r) const {
   SpaceArena arena(home);
   kept_ = r;
   kept_rows_.resize(arena, r.rows * r.words);
@@ -106,7 +106,7 @@ void MeshState::keep_reduction(Gecode::Space& home, int hex, const Hex& h, const
   kept_hex_ = h;
 }
 
-bits::Word* MeshState::scratch(Gecode::Space& home, std::size_t words) {
+bits::Word* MeshState::scratch(Gecode::Space& home, std::size_t words) const {
   SpaceArena arena(home);
   if (static_cast<std::size_t>(scratch_.size()) < words) scratch_.resize(arena, static_cast<int>(words));
   return scratch_.data();

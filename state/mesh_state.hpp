@@ -9,11 +9,15 @@
 // copy. Its arrays live in the space's memory (SpaceArena), sized by the
 // partial mesh.
 //
-// Only the front brancher changes the mesh (when a hexahedron is complete,
-// branchers/front_brancher.hpp); the rules read it. Besides the mesh it
-// keeps what can be derived from it and is worth computing once per state:
-// the candidate counts of the front quads (for the look-ahead and the front
-// heuristics), and scratch memory for the rules (not copied).
+// Only the fold changes the mesh: MeshStateHandle::fold, which the front
+// brancher and the model hold (branchers/front_brancher.hpp); the rules hold
+// a MeshStateView, which reads. Besides the mesh the state memoises what can
+// be derived from it and is worth computing once per state, behind one
+// explicit cache API (the const methods under "memo" below, on `mutable`
+// members): the candidate counts of the front quads (for the look-ahead and
+// the front heuristics), the corners' needs (FrontVertexBound), a
+// reduction Z2Homology hands to the fold, and scratch memory. None of it
+// changes what the mesh says; the fold keeps it consistent.
 #pragma once
 
 #include <array>
@@ -73,26 +77,29 @@ class MeshState : public Gecode::LocalObject {
   std::size_t dispose(Gecode::Space& home) override;
 
   const PartialMesh& mesh() const { return mesh_; }
-  /// Folds a complete hexahedron in (PartialMesh::add_hex).
+  /// Folds a complete hexahedron in (PartialMesh::add_hex); through
+  /// MeshStateHandle::fold only.
   bool add_hex(Gecode::Space& home, const Hex& h);
+
+  // ---- memo: derived from the mesh, computed on demand ----
 
   /// For each open front record, the fewest candidates among the four free
   /// vertices of a hexahedron glued to it, by the pair relations
   /// (state/glue_candidates.hpp); computed once per state (copies keep them).
-  const GlueScore* front_scores(Gecode::Space& home);
+  const GlueScore* front_scores(Gecode::Space& home) const;
   /// The sum over the front's labels of the hexahedra each still needs
   /// (state/front_corners.hpp, for FrontVertexBound): computed at the root
   /// if the parts ask for it (PartialMesh::Parts::needs: the model asks
   /// where H is the limit), else at the first call (which every
   /// recomputation from an older copy repeats); then kept up to date by
   /// add_hex at the new hexahedron's corners (copies keep it).
-  long front_need(Gecode::Space& home);
+  long front_need(Gecode::Space& home) const;
   /// Scratch words for a rule's computation (valid until the next call).
-  bits::Word* scratch(Gecode::Space& home, std::size_t words);
+  bits::Word* scratch(Gecode::Space& home, std::size_t words) const;
   /// Z2Homology's reduction of the new quads of the complete hexahedron
   /// number `hex` with labels h: add_hex(h) then appends it instead of
   /// reducing those quads again (not copied with the state).
-  void keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r);
+  void keep_reduction(Gecode::Space& home, int hex, const Hex& h, const Z2Reduction& r) const;
 
   /// Where the rules of a new hexahedron are posted from: `home` as seen
   /// from this space's RulePostAnchor, if there is one. A propagator posted
@@ -108,25 +115,54 @@ class MeshState : public Gecode::LocalObject {
  private:
   Gecode::Propagator* anchor_ = nullptr;  ///< not copied: the anchor's copy sets it
   PartialMesh mesh_;
-  Store<GlueScore> scores_;  ///< per front record (closed ones: anything)
-  bool scored_ = false;
-  Store<std::uint16_t> need_;  ///< per label, while needed_
-  long need_sum_ = 0;
-  bool needed_ = false;
-  Store<bits::Word> scratch_;
-  Z2Reduction kept_;
-  Store<bits::Word> kept_rows_;
-  int kept_for_ = -1;  ///< the hexahedron kept_ belongs to (-1: none)
-  Hex kept_hex_{};
+  // The memo (see above): a function of mesh_ wherever it is set.
+  mutable Store<GlueScore> scores_;  ///< per front record (closed ones: anything)
+  mutable bool scored_ = false;
+  mutable Store<std::uint16_t> need_;  ///< per label, while needed_
+  mutable long need_sum_ = 0;
+  mutable bool needed_ = false;
+  mutable Store<bits::Word> scratch_;
+  mutable Z2Reduction kept_;
+  mutable Store<bits::Word> kept_rows_;
+  mutable int kept_for_ = -1;  ///< the hexahedron kept_ belongs to (-1: none)
+  mutable Hex kept_hex_{};
 };
 
-class MeshStateHandle : public Gecode::LocalHandle {
+/// What the rules hold: the space's state, read-only (and its memo).
+class MeshStateView : public Gecode::LocalHandle {
+ public:
+  MeshStateView() = default;
+  explicit MeshStateView(MeshState* s) : LocalHandle(s) {}
+  const MeshState& state() const { return *static_cast<const MeshState*>(object()); }
+  const PartialMesh& mesh() const { return state().mesh(); }
+  void update(Gecode::Space& home, MeshStateView& h) { LocalHandle::update(home, h); }
+};
+
+/// What the brancher and the space hold: the view, and the fold.
+class MeshStateHandle : public MeshStateView {
  public:
   MeshStateHandle() = default;
-  explicit MeshStateHandle(MeshState* s) : LocalHandle(s) {}
-  MeshState& state() const { return *static_cast<MeshState*>(object()); }
-  const PartialMesh& mesh() const { return state().mesh(); }
-  void update(Gecode::Space& home, MeshStateHandle& h) { LocalHandle::update(home, h); }
+  explicit MeshStateHandle(MeshState* s) : MeshStateView(s) {}
+  /// Folds a complete hexahedron into the state (MeshState::add_hex); false
+  /// if it contradicts the partial mesh.
+  bool fold(Gecode::Space& home, const Hex& h) { return writable().add_hex(home, h); }
+  /// The fold's invariant: afterwards the state holds hexahedra 0..k, h as
+  /// hexahedron k. Folds h if the state holds exactly k hexahedra, does
+  /// nothing if it holds more (k was folded already); false if h
+  /// contradicts the partial mesh, or hexahedron k - 1 is missing. Called,
+  /// once hexahedron k is complete, by its fold propagator
+  /// (branchers/fold_hex.hpp) and by the glue commit of hexahedron k + 1 (a
+  /// replayed path commits without propagating in between).
+  bool ensure_folded(Gecode::Space& home, int k, const Hex& h) {
+    const int n = mesh().num_hexes();
+    return n > k || (n == k && fold(home, h));
+  }
+  /// Where the rules of a new hexahedron are posted from (MeshState::post_home).
+  Gecode::Home post_home(Gecode::Space& home) const { return state().post_home(home); }
+
+ private:
+  friend class RulePostAnchor;
+  MeshState& writable() { return *static_cast<MeshState*>(object()); }
 };
 
 /// A propagator that never runs (no subscriptions, never scheduled), kept in
@@ -145,11 +181,11 @@ class RulePostAnchor : public Gecode::Propagator {
  private:
   MeshStateHandle state_;
   RulePostAnchor(Gecode::Home home, const MeshStateHandle& s) : Propagator(home), state_(s) {
-    state_.state().set_anchor(this);
+    state_.writable().set_anchor(this);
   }
   RulePostAnchor(Gecode::Space& home, RulePostAnchor& p) : Propagator(home, p) {
     state_.update(home, p.state_);
-    state_.state().set_anchor(this);
+    state_.writable().set_anchor(this);
   }
 };
 

@@ -58,7 +58,7 @@ void PartialMesh::grow_rows(Arena& a) {
 }
 
 bool PartialMesh::fold_faces(Arena& a, const Hex& h, Quad* fresh, int* num_fresh) {
-  const PairRelations rel = relations();
+  const PairRelationsView rel = relations();
   *num_fresh = 0;
   for (const auto& f : cube::faces) {
     const int u = h[f[0]], w = h[f[2]];

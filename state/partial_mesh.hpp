@@ -62,9 +62,7 @@ class PartialMesh {
   int label_limit() const { return rows_; }
   int interior_used() const { return f_ - nb(); }
 
-  const PairRelations relations() const {
-    return PairRelations(const_cast<bits::Word*>(rel_.data()), rows_, words());
-  }
+  PairRelationsView relations() const { return PairRelationsView(rel_.data(), rows_, words()); }
   const Front& front() const { return front_; }
   const ColourClasses& colours() const { return colours_; }
   const Z2Cycles& cycles() const { return cycles_; }

@@ -14,11 +14,6 @@
 
 namespace hexcp::test {
 
-class NullSink : public branch::SolutionSink {
- public:
-  void found(const std::vector<Hex>&, int) override {}
-};
-
 /// The 24 rotations of the cube, as maps of VTK positions: h relabelled by
 /// rotation r is h'[i] = h[r[i]], the same oriented hexahedron.
 inline const std::vector<std::array<int, 8>>& cube_rotations() {
@@ -52,7 +47,7 @@ inline std::optional<Hex> on_front(const PartialMesh& m, const Hex& h) {
 /// A HexSpace in which a test builds a partial mesh by hand.
 class Builder {
  public:
-  Builder(const Problem& pb, const ModelOptions& mo) : space_(pb, mo, sink_) { ok_ = space_.status() != Gecode::SS_FAILED; }
+  Builder(const Problem& pb, const ModelOptions& mo) : space_(pb, mo) { ok_ = space_.status() != Gecode::SS_FAILED; }
   HexSpace& space() { return space_; }
   bool ok() const { return ok_; }
 
@@ -88,7 +83,6 @@ class Builder {
   }
 
  private:
-  NullSink sink_;
   HexSpace space_;
   Gecode::IntVarArgs x_;
   Hex hex_{};

@@ -19,7 +19,7 @@
 namespace hexcp::test {
 
 using GluedFn = std::function<void(const PartialMesh&, const prop::Glued&, prop::GluedRows)>;
-using PostFn = std::function<Gecode::ExecStatus(Gecode::Space&, const prop::HexVars&, const prop::MeshStateHandle&, int)>;
+using PostFn = std::function<Gecode::ExecStatus(Gecode::Space&, const prop::HexVars&, const prop::MeshStateView&, int)>;
 
 /// A propagator that only subscribes to the free vertices and never prunes:
 /// a rule alone may not subscribe to them (it runs once, or reads only the
@@ -55,7 +55,7 @@ class RuleSpace : public Gecode::Space {
   Gecode::Space* copy() override { return new RuleSpace(*this); }
 
   const PartialMesh& mesh() const { return state.mesh(); }
-  bool fold(const Hex& h) { return state.state().add_hex(*this, h); }
+  bool fold(const Hex& h) { return state.fold(*this, h); }
 
   /// Glues the hexahedron under construction to g and posts `post` on it;
   /// false if the space failed.

@@ -128,11 +128,10 @@ std::vector<Scenario> walk_scenarios(const Problem& pb, unsigned seed, int count
   std::mt19937 rng(seed);
   std::vector<Scenario> out;
   for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 20 * count; ++attempt) {
-    NullSink sink;
     ModelOptions walk;
     walk.set("manifold", false);  // pinched partial meshes too: more dead ends for the look-ahead
     walk.set("front-vertex-bound", false);  // fronts it rejects too: dead ends for it
-    HexSpace space(pb, walk, sink);
+    HexSpace space(pb, walk);
     Scenario sc;
     const int steps = 1 + static_cast<int>(rng() % std::max(1, pb.slots() - 1));
     for (int step = 0; step < steps && space.status() != Gecode::SS_FAILED; ++step) {
@@ -216,7 +215,7 @@ std::vector<int> fixed_positions(const RuleSpace& s) {
 }
 
 void edd_claims(const RuleSpace& s, const Problem& pb) {
-  const PairRelations rel = s.mesh().relations();
+  const PairRelationsView rel = s.mesh().relations();
   for (int i : fixed_positions(s))
     for (int j = 0; j < 8; ++j) {
       if (j == i || s.x[j].assigned()) continue;
@@ -361,7 +360,7 @@ std::vector<Rule> rules(const Problem& pb) {
     if (d.parts) d.parts(pb, &parts);
     auto post = d.post;
     out.push_back({d.name, d.glued ? GluedFn(d.glued) : GluedFn(),
-                   [post, &pb](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateHandle& st, int k) {
+                   [post, &pb](Gecode::Space& home, const prop::HexVars& x, const prop::MeshStateView& st, int k) {
                      return post(RulePost{home, x, st, k, pb, nullptr});
                    },
                    invariant_of(d.name), parts, claims_of(d.name)});

@@ -28,7 +28,6 @@
 using namespace hexcp;
 using Gecode::SS_FAILED;
 using hexcp::test::model_accepts;
-using hexcp::test::NullSink;
 
 namespace {
 
@@ -294,12 +293,11 @@ TEST_CASE("z2-homology: a boundary with an odd 2-cycle fails at once") {
   d.points = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-0.5, 0.8, 0}, {-0.5, -0.8, 0}};
   d.quads = {{0, 2, 1, 3}, {0, 3, 1, 4}, {0, 4, 1, 2}};
   const Problem pb(QuadMesh::from_data(d), Limits{1, 1});
-  NullSink sink;
-  HexSpace s(pb, only_homology(), sink);
+  HexSpace s(pb, only_homology());
   CHECK(s.status() == SS_FAILED);
   // An even sphere is fine.
   const Problem pc(test::boundary("cube.mesh"), Limits{1, 1});
-  HexSpace t(pc, only_homology(), sink);
+  HexSpace t(pc, only_homology());
   CHECK(t.status() != SS_FAILED);
 }
 
@@ -376,8 +374,7 @@ TEST_CASE("bipartite: several boundary components are coloured up to a swap each
   REQUIRE(b.components().size() == 2);
   const Problem pb(b, Limits{30, 2});  // 0..7 first cube, 8..15 second, 16, 17 interior
   // A hexahedron glued on a quad of the first cube, reaching the second.
-  NullSink sink;
-  const HexSpace root(pb, rules(Switch::On, Switch::Off), sink);
+  const HexSpace root(pb, rules(Switch::On, Switch::Off));
   const Quad q = b.quads().front();
   const auto glued = test::on_front(root.mesh(), Hex{q[0], q[3], q[2], q[1], 8, 9, 10, 11});
   REQUIRE(glued.has_value());
@@ -416,14 +413,13 @@ TEST_CASE("bipartite: a boundary that is not bipartite fails at once") {
   const Problem pb(b, Limits{3, 0});
   // Off by default there, and the whole model then does not fail at once.
   CHECK_FALSE(resolve_rules(pb, ModelOptions{}).has("bipartite"));
-  NullSink sink;
-  HexSpace m(pb, ModelOptions{}, sink);
+  HexSpace m(pb, ModelOptions{});
   CHECK(m.status() != SS_FAILED);
-  HexSpace forced(pb, rules(Switch::On, Switch::Auto), sink);
+  HexSpace forced(pb, rules(Switch::On, Switch::Auto));
   CHECK(forced.status() == SS_FAILED);
   // The spindle is bipartite: forcing the rule does not fail.
   const Problem ps(test::boundary("spindle.mesh"), Limits{1, 1});
-  HexSpace t(ps, rules(Switch::On, Switch::Off), sink);
+  HexSpace t(ps, rules(Switch::On, Switch::Off));
   CHECK(t.status() != SS_FAILED);
 }
 
