@@ -144,7 +144,7 @@ void add_engine_options(po::options_description& desc) {
       "progress", po::value<double>()->default_value(5),
       "progress on stderr every S seconds (0 = never)")(
       "copy-distance", po::value<long long>()->default_value(2),
-      "Gecode's recomputation c_d (0..65536; 2: measured best, docs/benchmarks.md)")(
+      "Gecode's recomputation c_d (0..65536; 2: measured best, docs/benchmarks/exhaustive-search.md)")(
       "adaptive-distance", po::value<long long>()->default_value(2),
       "Gecode's adaptive recomputation a_d (0..65536)");
 }

@@ -1,4 +1,4 @@
-// hexcp — symmetry: BoundaryLexLeader.
+// hexcp — propagators: BoundaryLexLeader.
 #include "propagators/boundary_lex_leader.hpp"
 
 using namespace Gecode;

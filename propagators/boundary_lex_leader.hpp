@@ -1,5 +1,5 @@
-// hexcp — symmetry: BoundaryLexLeader, the boundary's symmetry broken on the
-// hexahedra that cover boundary quads (issue 11.2).
+// hexcp — propagators: BoundaryLexLeader, the boundary's symmetry broken on
+// the hexahedra that cover boundary quads (thesis 4.1.2 and 5.1.4).
 //
 // Rule: the boundary layer of the mesh is lexicographically no larger than
 // its image under any automorphism of the boundary, read quad by quad from

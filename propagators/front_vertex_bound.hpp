@@ -1,6 +1,6 @@
 // hexcp — propagators: FrontVertexBound, the hexahedra still to come counted
-// at the front's vertices (issue 11.5; a bound of ours, stronger than the
-// front bound's "a hexahedron closes at most 6 front quads").
+// at the front's vertices (a bound of ours, stronger than the front bound's
+// "a hexahedron closes at most 6 front quads", thesis 4.1.4).
 //
 // Rule: let d(a) be the number of open front quads with corner a. Every open
 // quad is closed by a face of exactly one hexahedron still to come, and a

@@ -1,4 +1,4 @@
-// hexcp — symmetry: value precedence over the interior labels.
+// hexcp — propagators: value precedence over the interior labels.
 #include "propagators/interior_precedence.hpp"
 
 #include <algorithm>

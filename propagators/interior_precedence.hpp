@@ -1,4 +1,4 @@
-// hexcp — symmetry: value precedence over the interior labels (thesis,
+// hexcp — propagators: value precedence over the interior labels (thesis,
 // 4.1.2, "Symmetry breaking", symmetry 1), in three forms whose counts
 // agree (tested).
 //

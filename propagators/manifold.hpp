@@ -1,6 +1,6 @@
 // hexcp — propagators: Manifold, no pinched vertex or edge.
 //
-// Rule (issue 11; the thesis's meshes are of domains in R^3): in a mesh of
+// Rule (the thesis's meshes are of domains in R^3): in a mesh of
 // a domain in R^3 the hexahedra around a vertex form one ball — their link,
 // a triangle per hexahedron (its corner), an edge per face at the vertex, is
 // one sphere, or one disc at a boundary vertex — and the hexahedra around an

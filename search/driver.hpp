@@ -49,7 +49,7 @@ struct SearchOptions {
   std::uint64_t subproblems = 0;
   std::uint64_t limit = 0;       ///< stop after this many solutions (0 = all)
   double time_limit_s = 0;       ///< 0 = none
-  unsigned copy_distance = 2;    ///< Gecode's c_d (2: measured best, docs/benchmarks.md)
+  unsigned copy_distance = 2;    ///< Gecode's c_d (2: measured best, docs/benchmarks/exhaustive-search.md)
   unsigned adaptive_distance = 2;///< Gecode's a_d
   /// Progress every this many seconds (0 = never), to the progress callback.
   double progress_every_s = 0;

@@ -1,8 +1,8 @@
 // hexcp — search: worker processes for the decomposed search (internal).
 //
 // Why processes: two search threads in one process spend about a third more
-// CPU time per node than two processes doing the same work (pyramid,
-// V <= 11: 120 s against 87 s of CPU; docs/benchmarks.md). Gecode keeps
+// CPU time per node than two processes doing the same work (measured:
+// docs/benchmarks/parallel.md). Gecode keeps
 // process-wide locks on its memory paths (every heap chunk a space takes or
 // gives back goes through one global mutex, and so do the Regions some of
 // its propagators use), which threads contend for and processes do not.

@@ -8,9 +8,8 @@
 // one of the pairs (v_i, v_j), i < 4 (PairRelations::forbidden_into). These
 // counts are what the front look-ahead and the front heuristics read
 // (propagators/front_lookahead.hpp, branchers/front_heuristic.hpp). They are
-// bounds: the rules may remove more once the hexahedron is built (counting
-// what the colour classes or closed quads rule out too was measured and makes
-// the fewest-candidates heuristic far worse: docs/benchmarks.md).
+// bounds: the rules may remove more once the hexahedron is built (the
+// counts are by the relations alone; docs/model.md, FrontBrancher, says why).
 //
 // Sound as a look-ahead (a count of 0 means no hexahedron can ever be glued
 // to q): the relations only grow, and a label first used later has no

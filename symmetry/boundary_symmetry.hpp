@@ -1,6 +1,6 @@
 // hexcp — symmetry: BoundarySymmetry, the data and the test of the rule that
 // breaks the boundary's symmetry in the exhaustive search (BoundaryLexLeader,
-// propagators/boundary_lex_leader.hpp) (issue 11.2; the thesis breaks it only in its
+// propagators/boundary_lex_leader.hpp; the thesis breaks it only in its
 // shelling search, 5.1.4).
 //
 // The boundary layer of a mesh M: for each boundary quad q, with corners

@@ -1,7 +1,7 @@
 // hexcp — symmetry: SiblingDominance, the boundary's symmetry broken by
 // dominance detection against the explored siblings of the search path
-// (SBDD; issue 11.2, the method the thesis uses for shellings, 5.1.4.2,
-// here on the exhaustive model's tree).
+// (SBDD: the method the thesis uses for shellings, 5.1.4.2, here on the
+// exhaustive model's tree).
 //
 // The tree. The front brancher glues each hexahedron v0..v3 on a front quad
 // (a boundary quad or a face of an earlier hexahedron) and then branches on

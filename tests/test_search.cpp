@@ -279,3 +279,49 @@ TEST_CASE("search: the label universe nb + min(V, 4 (H - 1)) loses no mesh") {
     CHECK(a.stats.nodes <= b.stats.nodes);
   }
 }
+
+TEST_CASE("search: a mesh is a solved space that Gecode's own engine returns, one node and no failure") {
+  // Gecode's DFS on the model alone (no driver, no sink): every mesh comes
+  // out of next() as a solved space, and the statistics count it as a
+  // node, not a failure, so the driver's figures are the engine's.
+  const Problem pb(boundary("block_2x2x1.mesh"), Limits{12, 4});
+  Gecode::Search::Options o;
+  Gecode::DFS<HexSpace> engine(new HexSpace(pb, ModelOptions{}), o);
+  std::set<Canon> found;
+  std::uint64_t solutions = 0;
+  while (HexSpace* s = engine.next()) {
+    CHECK(s->status() == Gecode::SS_SOLVED);
+    CHECK(s->mesh().front().size() == 0);
+    found.insert(canonical(s->mesh().hexes(), pb.nb()));
+    ++solutions;
+    delete s;
+  }
+  const Found f = search(pb);
+  CHECK(solutions == f.stats.solutions);
+  CHECK(found == canonical_set(f, pb.nb()));
+  CHECK(engine.statistics().node == f.stats.nodes);
+  CHECK(engine.statistics().fail == f.stats.failures);
+  CHECK(solutions == 5);
+}
+
+TEST_CASE("search: the brancher's choice() changes nothing, its commit() does") {
+  // Down the first branch of the tree: at every node, describing the choice
+  // leaves the partial mesh as it was; the state changes only by commit and
+  // propagation (the fold).
+  const Problem pb(boundary("block_3x1x1.mesh"), Limits{8, 4});
+  std::unique_ptr<HexSpace> s(new HexSpace(pb, ModelOptions{}));
+  int steps = 0;
+  while (s->status() == Gecode::SS_BRANCH && steps < 200) {
+    const PartialMesh& m = s->mesh();
+    const int hexes = m.num_hexes(), front = m.front().size(), used = m.labels_used();
+    const std::vector<Hex> before = m.hexes();
+    std::unique_ptr<const Gecode::Choice> ch(s->choice());
+    CHECK(m.num_hexes() == hexes);
+    CHECK(m.front().size() == front);
+    CHECK(m.labels_used() == used);
+    CHECK(m.hexes() == before);
+    s->commit(*ch, 0);
+    ++steps;
+  }
+  CHECK(steps > 8);  // several hexahedra were glued and folded on the way
+}
