@@ -154,11 +154,11 @@ int BoundCommand::run(const std::vector<std::string>& args) {
 int BoundCommand::parse(const std::vector<std::string>& args) {
   desc_.add_options()("boundary", po::value(&file_)->required(), "the quad surface")(
       "by", po::value(&by_)->required(), "interior-vertices or hexes: the quantity bounded")(
-      "from", po::value(&from_), "first level (default 0 interior vertices, 1 hexahedron)")(
-      "to", po::value(&to_)->required(), "last level")(
-      "max-hexes,H", po::value(&max_hexes_)->default_value(200),
+      "from", po::value<std::string>(), "first level (default 0 interior vertices, 1 hexahedron)")(
+      "to", po::value<std::string>()->required(), "last level")(
+      "max-hexes,H", po::value<std::string>()->default_value("200"),
       "--by interior-vertices: at most this many hexahedra")(
-      "max-interior-vertices,V", po::value(&max_interior_),
+      "max-interior-vertices,V", po::value<std::string>(),
       "--by hexes: at most this many interior vertices (default 8 per hexahedron: not binding)")(
       "output,o", po::value(&out_dir_), "write a mesh found to DIR/level-K.mesh")(
       "overwrite", "with -o: remove the level-* files already in DIR first (without it, such a "
@@ -187,9 +187,15 @@ int BoundCommand::validate() {
   by_interior_ = by_ == "interior-vertices";
   one_ = by_interior_ ? "interior vertex" : "hexahedron";
   what_ = by_interior_ ? "interior vertices" : "hexahedra";
-  if (from_ < 0) from_ = by_interior_ ? 0 : 1;
-  if (to_ < from_ || max_hexes_ < 0 || (vm_.count("max-interior-vertices") && max_interior_ < 0)) {
-    std::cerr << "hexcp bound: need 0 <= --from <= --to and non-negative limits\n";
+  from_ = by_interior_ ? 0 : 1;
+  if ((vm_.count("from") && !integer_in_range(vm_, "from", 0, max_limit, "bound", &from_)) ||
+      !integer_in_range(vm_, "to", 0, max_limit, "bound", &to_) ||
+      !integer_in_range(vm_, "max-hexes", 0, max_limit, "bound", &max_hexes_) ||
+      (vm_.count("max-interior-vertices") &&
+       !integer_in_range(vm_, "max-interior-vertices", 0, max_limit, "bound", &max_interior_)))
+    return exit_usage;
+  if (to_ < from_) {
+    std::cerr << "hexcp bound: need --from <= --to (got " << from_ << " and " << to_ << ")\n";
     return exit_usage;
   }
   if (!read_rule_options(vm_, "bound", &mo_) || !read_engine_options(vm_, "bound", &so_) ||

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
 #include "geometry/placement.hpp"
@@ -65,18 +64,14 @@ void add_untangle_options(po::options_description& desc) {
                      "move the interior vertices of each mesh written until every hexahedron is "
                      "valid (a positive scaled Jacobian, as VTK measures it), then raise the "
                      "minimum; see hexcp untangle")(
-      "untangle-time-limit", po::value<double>()->default_value(10),
+      "untangle-time-limit", po::value<std::string>()->default_value("10"),
       "with --untangle: at most S seconds per mesh");
 }
 
 bool SolutionGeometry::read(const po::variables_map& vm, const std::string& cmd) {
   untangle_ = vm.count("untangle") > 0;
-  options_.time_limit_s = vm["untangle-time-limit"].as<double>();
-  if (!(options_.time_limit_s >= 0)) {
-    std::cerr << "hexcp " << cmd << ": --untangle-time-limit must not be negative\n";
-    return false;
-  }
-  return true;
+  return seconds_option(vm, "untangle-time-limit", cmd, &options_.time_limit_s,
+                        "only check the placement");
 }
 
 MeshData SolutionGeometry::place(const QuadMesh& boundary, const std::vector<Hex>& hexes,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -35,12 +36,14 @@ struct MeshRun {
 /// "SC,Q,F" into one region score; false if malformed.
 bool parse_score(const std::string& text, shell::RegionScore* w) {
   int v[3];
-  char c1 = 0, c2 = 0;
   std::istringstream in(text);
-  if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof())
-    return false;
-  for (int x : v)
-    if (x < 0 || x > 10000) return false;
+  std::string part;
+  for (int& x : v) {
+    long long n = 0;
+    if (!std::getline(in, part, ',') || !parse_integer(part, &n) || n < 0 || n > 10000) return false;
+    x = static_cast<int>(n);
+  }
+  if (in.peek() != std::istringstream::traits_type::eof()) return false;
   *w = {v[0], v[1], v[2]};
   return true;
 }
@@ -62,29 +65,26 @@ bool parse_weights(const std::string& text, std::vector<shell::RegionScore>* out
   return true;
 }
 
+/// The numeric options, each in its range; false with a message.
+bool read_mesh_numbers(const po::variables_map& vm, MeshRun* r) {
+  shell::CompletionOptions& c = r->opt.completion;
+  return seconds_option(vm, "time-limit", "mesh", &r->opt.time_limit_s, "stop at the first") &&
+         integer_in_range(vm, "max-hexes", 0, max_limit, "mesh", &r->opt.max_hexes, "0: any") &&
+         integer_in_range(vm, "max-flips", 1, 4000, "mesh", &r->opt.max_flips) &&
+         integer_in_range(vm, "descent-budget", 0, max_limit, "mesh", &c.descent_budget) &&
+         integer_in_range(vm, "descent-slack", 0, 64, "mesh", &c.descent_slack) &&
+         integer_in_range(vm, "fallback-after", 0LL, std::numeric_limits<long long>::max(), "mesh",
+                          &r->fallback_after) &&
+         seconds_option(vm, "simplify", "mesh", &r->simplify.time_limit_s, "no simplification") &&
+         integer_in_range(vm, "cavity-size", 2, 30, "mesh", &r->simplify.max_cavity) &&
+         seconds_option(vm, "cavity-time", "mesh", &r->simplify.cavity_time_s, "");
+}
+
 /// The options' ranges (and the weights parsed); false with a message.
-bool valid_mesh_options(MeshRun* r) {
-  const shell::CompletionOptions& c = r->opt.completion;
-  if (r->opt.time_limit_s < 0 || r->opt.max_hexes < 0 || r->opt.max_flips < 1 ||
-      r->opt.max_flips > 4000 || c.descent_budget < 0 || c.descent_slack < 0 || c.descent_slack > 64) {
-    std::cerr << "hexcp mesh: need --time-limit >= 0, --max-hexes >= 0, 1 <= --max-flips <= 4000, "
-              << "--descent-budget >= 0, 0 <= --descent-slack <= 64\n";
-    return false;
-  }
-  const double simplify = r->simplify.time_limit_s;
-  const double cavity = r->simplify.cavity_time_s;
-  if (!(simplify >= 0 && simplify <= max_seconds) || !(cavity > 0 && cavity <= max_seconds) ||
-      r->simplify.max_cavity < 2 || r->simplify.max_cavity > 30) {
-    std::cerr << "hexcp mesh: need 0 <= --simplify <= " << max_seconds << ", 0 < --cavity-time <= "
-              << max_seconds << " and 2 <= --cavity-size <= 30\n";
-    return false;
-  }
+bool valid_mesh_options(const po::variables_map& vm, MeshRun* r) {
+  if (!read_mesh_numbers(vm, r)) return false;
   if (!parse_weights(r->weights, &r->opt.scores)) {
     std::cerr << "hexcp mesh: --weights takes " << kScoresSyntax << " (got '" << r->weights << "')\n";
-    return false;
-  }
-  if (r->fallback_after < 0) {
-    std::cerr << "hexcp mesh: need --fallback-after >= 0 (got " << r->fallback_after << ")\n";
     return false;
   }
   r->opt.later_after = static_cast<std::uint64_t>(r->fallback_after);
@@ -99,29 +99,29 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   po::options_description desc("options");
   desc.add_options()("boundary", po::value(&r->file)->required(), "the quad surface (a sphere)")(
       "table", po::value(&r->table_file), "the table of small shellable boundaries (hexcp table build)")(
-      "time-limit", po::value(&r->opt.time_limit_s)->default_value(0),
+      "time-limit", po::value<std::string>()->default_value("0"),
       "keep the smallest mesh found in S seconds (0: stop at the first)")(
-      "max-hexes,H", po::value(&r->opt.max_hexes)->default_value(0),
+      "max-hexes,H", po::value<std::string>()->default_value("0"),
       "only meshes with fewer hexahedra (0: any)")(
-      "max-flips", po::value(&r->opt.max_flips)->default_value(80), "flips of the search at most")(
-      "descent-budget", po::value(&r->opt.completion.descent_budget)->default_value(200),
+      "max-flips", po::value<std::string>()->default_value("80"), "flips of the search at most (1..4000)")(
+      "descent-budget", po::value<std::string>()->default_value("200"),
       "regions a descent may visit when a stored shelling does not fit")(
-      "descent-slack", po::value(&r->opt.completion.descent_slack)->default_value(2),
-      "hexahedra a descent may use beyond the stored shelling's")(
+      "descent-slack", po::value<std::string>()->default_value("2"),
+      "hexahedra a descent may use beyond the stored shelling's (0..64)")(
       "weights", po::value(&r->weights)->default_value("0,1,0"),
       "SC,Q,F: a region's score is SC per self-crossing quad + Q per quad + F per flip, smallest "
       "first; several scores joined by '/' keep one queue each and share the time")(
       "fallback", po::value(&r->fallback)->default_value("100,1,0"),
       "scores (as --weights) added when --fallback-after regions have been expanded without a mesh: the "
       "search then starts again from the boundary, one queue per score; or 'none'")(
-      "fallback-after", po::value(&r->fallback_after)->default_value(20000),
+      "fallback-after", po::value<std::string>()->default_value("20000"),
       "regions expanded without a mesh before the search starts again with the --fallback scores")(
-      "simplify", po::value(&r->simplify.time_limit_s)->default_value(0),
+      "simplify", po::value<std::string>()->default_value("0"),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
-      "cavity-size", po::value(&r->simplify.max_cavity)->default_value(10),
+      "cavity-size", po::value<std::string>()->default_value("10"),
       "with --simplify: hexahedra per cavity at most (2..30)")(
-      "cavity-time", po::value(&r->simplify.cavity_time_s)->default_value(2),
-      "with --simplify: seconds of exhaustive search per cavity at most")(
+      "cavity-time", po::value<std::string>()->default_value("2"),
+      "with --simplify: seconds of exhaustive search per cavity at most (above 0)")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
       "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
@@ -132,7 +132,7 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   if (!parse("mesh", "BOUNDARY [--table FILE] [--time-limit S] [-o DIR] [--json]", args, desc, pos,
              vm, status))
     return false;
-  if (!valid_mesh_options(r)) {
+  if (!valid_mesh_options(vm, r)) {
     *status = exit_usage;
     return false;
   }

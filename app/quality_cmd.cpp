@@ -49,17 +49,14 @@ int cmd_quality(const std::vector<std::string>& args) {
   int worst = 5;
   desc.add_options()("mesh", po::value(&files)->required(), "hexahedral meshes (.mesh)")(
       "json", "one JSON object per file")(
-      "worst", po::value(&worst)->default_value(5), "list the N lowest hexahedra");
+      "worst", po::value<std::string>()->default_value("5"), "list the N lowest hexahedra");
   po::positional_options_description pos;
   pos.add("mesh", -1);
   po::variables_map vm;
   int status;
   if (!parse("quality", "MESH... [--json] [--worst N]", args, desc, pos, vm, &status))
     return status;
-  if (worst < 0) {
-    std::cerr << "hexcp quality: --worst must not be negative\n";
-    return exit_usage;
-  }
+  if (!integer_in_range(vm, "worst", 0, max_limit, "quality", &worst)) return exit_usage;
   bool all_valid = true, unreadable = false;
   for (const std::string& f : files)
     if (!report_file(f, vm.count("json") > 0, static_cast<std::size_t>(worst), &all_valid))

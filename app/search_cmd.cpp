@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -168,10 +169,10 @@ int SearchCommand::parse(const std::vector<std::string>& given) {
   resuming_ = resumes(given);
   if (resuming_ && !resume_args(given, &args_, &resumed_fingerprint_)) return exit_usage;
   desc_.add_options()("boundary", po::value(&file_)->required(), "the quad surface")(
-      "max-hexes,H", po::value(&max_hexes_)->required(), "at most this many hexahedra")(
-      "max-interior-vertices,V", po::value(&max_interior_)->required(),
+      "max-hexes,H", po::value<std::string>()->required(), "at most this many hexahedra")(
+      "max-interior-vertices,V", po::value<std::string>()->required(),
       "at most this many interior vertices")(
-      "limit,n", po::value(&limit_)->default_value(0), "stop after N solutions (0 = all)")(
+      "limit,n", po::value<std::string>()->default_value("0"), "stop after N solutions (0 = all)")(
       "output,o", po::value(&out_dir_), "write DIR/solution-000001.mesh, ...")(
       "overwrite", "with -o: remove the solution-* files already in DIR first (without it, such "
                    "a DIR is refused)")(
@@ -206,10 +207,12 @@ int SearchCommand::validate() {
     std::cerr << "hexcp search: " << why << "\n";
     return exit_usage;
   };
-  if (!read_rule_options(vm_, "search", &mo_) || !read_engine_options(vm_, "search", &so_) ||
+  if (!integer_in_range(vm_, "max-hexes", 0, max_limit, "search", &max_hexes_) ||
+      !integer_in_range(vm_, "max-interior-vertices", 0, max_limit, "search", &max_interior_) ||
+      !integer_in_range(vm_, "limit", 0LL, std::numeric_limits<long long>::max(), "search", &limit_) ||
+      !read_rule_options(vm_, "search", &mo_) || !read_engine_options(vm_, "search", &so_) ||
       !geometry_.read(vm_, "search"))
     return exit_usage;
-  if (limit_ < 0) return bad("--limit must not be negative");
   so_.limit = static_cast<std::uint64_t>(limit_);
   if (quiet_) so_.progress_every_s = 0;
   so_.mpi = mpi_;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <string_view>
 #include <thread>
 #include <tuple>
 
@@ -34,6 +36,24 @@ std::string names_of(const std::vector<const T*>& all) {
     s += x->name();
   }
   return s;
+}
+
+/// "A,B" (spaces around the numbers allowed) into two vertex numbers from 1
+/// to INT_MAX; false if malformed or out of range.
+bool vertex_pair(const std::string& text, int* a, int* b) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) return false;
+  auto number = [](std::string_view t, int* out) {
+    const std::size_t first = t.find_first_not_of(" \t"), last = t.find_last_not_of(" \t");
+    long long v = 0;
+    if (first == std::string_view::npos || !parse_integer(t.substr(first, last - first + 1), &v) ||
+        v < 1 || v > std::numeric_limits<int>::max())
+      return false;
+    *out = static_cast<int>(v);
+    return true;
+  };
+  const std::string_view t(text);
+  return number(t.substr(0, comma), a) && number(t.substr(comma + 1), b);
 }
 
 }  // namespace
@@ -97,7 +117,7 @@ void add_rule_options(po::options_description& desc, const char* symmetry_defaul
 }
 
 void add_engine_options(po::options_description& desc) {
-  desc.add_options()("threads,t", po::value<long long>()->default_value(1),
+  desc.add_options()("threads,t", po::value<std::string>()->default_value("1"),
                      ("search threads; 0 = all cores; at most 64 per core (" +
                       std::to_string(max_threads()) + " here)")
                          .c_str())(
@@ -107,18 +127,18 @@ void add_engine_options(po::options_description& desc) {
       "threads of this process: slower, Gecode's memory locks are process-wide; also used with "
       "--limit), or gecode (Gecode's work-stealing parallel DFS, with the termination race of "
       "Gecode 6.2 fixed: docs/gecode-par-dfs-race.md)")(
-      "split", po::value<long long>()->default_value(64),
+      "split", po::value<std::string>()->default_value("64"),
       "split: at least K subproblems per thread (1..10000)")(
-      "subproblems", po::value<long long>(),
+      "subproblems", po::value<std::string>(),
       "split: at least N subproblems in all, whatever the threads (1..1000000; default K per "
       "thread; a --work-dir job keeps the number of its first run, so that its plan does not "
       "depend on the threads)")(
-      "time-limit", po::value<double>()->default_value(0), "stop after S seconds (0 = none)")(
-      "progress", po::value<double>()->default_value(5),
+      "time-limit", po::value<std::string>()->default_value("0"), "stop after S seconds (0 = none)")(
+      "progress", po::value<std::string>()->default_value("5"),
       "progress on stderr every S seconds (0 = never)")(
-      "copy-distance", po::value<long long>()->default_value(2),
+      "copy-distance", po::value<std::string>()->default_value("2"),
       "Gecode's recomputation c_d (0..65536; 2: measured best, docs/benchmarks.md)")(
-      "adaptive-distance", po::value<long long>()->default_value(2),
+      "adaptive-distance", po::value<std::string>()->default_value("2"),
       "Gecode's adaptive recomputation a_d (0..65536)");
 }
 
@@ -148,9 +168,7 @@ bool read_rule_options(const po::variables_map& vm, const std::string& cmd, Mode
   if (vm.count("forbid-edge"))
     for (const std::string& p : vm["forbid-edge"].as<std::vector<std::string>>()) {
       int a = 0, b = 0;
-      char comma = 0, extra = 0;
-      if (std::sscanf(p.c_str(), "%d %c %d %c", &a, &comma, &b, &extra) != 3 || comma != ',' ||
-          a < 1 || b < 1 || a == b)
+      if (!vertex_pair(p, &a, &b) || a == b)
         return bad("--forbid-edge wants two different 1-based vertex numbers A,B, not '" + p + "'");
       mo->forbidden_edges.emplace_back(a - 1, b - 1);
     }

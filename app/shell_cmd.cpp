@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -35,15 +36,15 @@ bool parse_shell(const std::vector<std::string>& args, ShellRun* run, int* statu
   po::options_description desc("options");
   long long limit = 0;
   desc.add_options()("boundary", po::value(&run->file)->required(), "the quad surface (a sphere)")(
-      "max-hexes,H", po::value(&run->opt.max_hexes)->required(), "at most this many hexahedra")(
-      "max-interior-vertices,V", po::value(&run->opt.max_interior)->default_value(-1),
+      "max-hexes,H", po::value<std::string>()->required(), "at most this many hexahedra")(
+      "max-interior-vertices,V", po::value<std::string>()->default_value("-1"),
       "at most this many interior vertices (-1: no limit)")(
       "output,o", po::value(&run->out_dir), "write DIR/mesh-000001.mesh, ... (one per class)")(
       "overwrite", "with -o: remove the mesh-* files already in DIR first")(
-      "limit,n", po::value(&limit)->default_value(0), "stop after N classes (0 = all)")(
-      "time-limit", po::value(&run->opt.time_limit_s)->default_value(0), "stop after S seconds")(
+      "limit,n", po::value<std::string>()->default_value("0"), "stop after N classes (0 = all)")(
+      "time-limit", po::value<std::string>()->default_value("0"), "stop after S seconds (0 = none)")(
       "no-symmetry", "no dominance detection (every image and order is explored)")(
-      "budget", po::value(&run->opt.reverse_shell_budget)->default_value(10),
+      "budget", po::value<std::string>()->default_value("10"),
       "orders tried when testing a dominance (thesis Algorithm 7)")(
       "json", "last stdout line: one JSON object with the statistics")(
       "quiet,q", "no progress and no per-mesh lines");
@@ -52,9 +53,12 @@ bool parse_shell(const std::vector<std::string>& args, ShellRun* run, int* statu
   po::variables_map vm;
   if (!parse("shell", "BOUNDARY -H H [-V V] [-o DIR] [--json]", args, desc, pos, vm, status))
     return false;
-  if (run->opt.max_hexes < 1 || limit < 0 || run->opt.time_limit_s < 0 ||
-      run->opt.reverse_shell_budget < 1) {
-    std::cerr << "hexcp shell: need -H >= 1, --limit >= 0, --time-limit >= 0, --budget >= 1\n";
+  if (!integer_in_range(vm, "max-hexes", 1, max_limit, "shell", &run->opt.max_hexes) ||
+      !integer_in_range(vm, "max-interior-vertices", -1, max_limit, "shell", &run->opt.max_interior,
+                        "-1: no limit") ||
+      !integer_in_range(vm, "limit", 0LL, std::numeric_limits<long long>::max(), "shell", &limit) ||
+      !seconds_option(vm, "time-limit", "shell", &run->opt.time_limit_s) ||
+      !integer_in_range(vm, "budget", 1, max_limit, "shell", &run->opt.reverse_shell_budget)) {
     *status = exit_usage;
     return false;
   }

@@ -85,7 +85,9 @@ struct BuildRun {
 
 bool parse_build(const std::vector<std::string>& args, BuildRun* r, int* status) {
   po::options_description desc("options");
-  desc.add_options()("max-hexes,H", po::value(&r->max_hexes)->required(), "levels: hexahedra at most")(
+  desc.add_options()("max-hexes,H", po::value<std::string>()->required(),
+                     ("levels: hexahedra at most (1.." + std::to_string(shell::max_table_levels) + ")")
+                         .c_str())(
       "output,o", po::value(&r->out)->required(), "the table file to write")(
       "from", po::value(&r->from), "start from this table (its levels are kept)")(
       "allow-pinches", "keep meshes pinched along an edge too (not shellings; for comparing counts)")(
@@ -94,8 +96,7 @@ bool parse_build(const std::vector<std::string>& args, BuildRun* r, int* status)
   po::variables_map vm;
   if (!parse("table build", "--max-hexes n -o FILE [--from FILE]", args, desc, {}, vm, status))
     return false;
-  if (r->max_hexes < 1 || r->max_hexes > shell::max_table_levels) {
-    std::cerr << "hexcp table build: --max-hexes must be 1.." << shell::max_table_levels << "\n";
+  if (!integer_in_range(vm, "max-hexes", 1, shell::max_table_levels, "table build", &r->max_hexes)) {
     *status = exit_usage;
     return false;
   }

@@ -87,9 +87,10 @@ int cmd_untangle(const std::vector<std::string>& args) {
   desc.add_options()("boundary", po::value(&bfile)->required(), "the quad surface")(
       "mesh", po::value(&mfile)->required(), "a hexahedral mesh of it (.mesh)")(
       "output,o", po::value(&out)->required(), "the untangled mesh (.mesh or .vtk)")(
-      "time-limit", po::value(&opt.time_limit_s)->default_value(10), "stop after S seconds")(
-      "min-quality", po::value(&opt.min_quality)->default_value(1e-6, "1e-6"),
-      "success: every scaled Jacobian above this")(
+      "time-limit", po::value<std::string>()->default_value("10"),
+      "stop after S seconds (0: only check the placement)")(
+      "min-quality", po::value<std::string>()->default_value("1e-6"),
+      "success: every scaled Jacobian above this (-1..1)")(
       "start", po::value<std::string>()->default_value("laplacian"),
       "laplacian (each interior vertex the mean of its neighbours) or file (the mesh's own)")(
       "json", "print one JSON object");
@@ -100,9 +101,13 @@ int cmd_untangle(const std::vector<std::string>& args) {
   if (!parse("untangle", "BOUNDARY MESH -o OUT [--time-limit S] [--json]", args, desc, pos, vm,
              &status))
     return status;
+  if (!seconds_option(vm, "time-limit", "untangle", &opt.time_limit_s, "only check the placement") ||
+      !real_in_range(vm, "min-quality", -1, 1, "untangle", &opt.min_quality,
+                     "a scaled Jacobian"))
+    return exit_usage;
   const std::string start = vm["start"].as<std::string>();
-  if (!(opt.time_limit_s >= 0) || (start != "laplacian" && start != "file")) {
-    std::cerr << "hexcp untangle: --time-limit must not be negative; --start is laplacian or file\n";
+  if (start != "laplacian" && start != "file") {
+    std::cerr << "hexcp untangle: --start is laplacian or file, not '" << start << "'\n";
     return exit_usage;
   }
   UntangleInput in;
