@@ -7,9 +7,12 @@ Instances: the spindle and the pyramid at fixed levels, the bundled blocks, and 
 random small polycubes (deterministic for a seed; those whose surface is not a 2-manifold are
 skipped). Strategies: front heuristics, vertex and value orders, rules switched off. For every
 instance, every strategy that finished must find the same number of meshes; the run says so and
-exits 1 if not. --smoke runs a tiny suite (for the test suite).
+exits 1 if not. Each run is capped by hexcp's own --time-limit: a run it stops exits 0 with
+"complete": false and is only "not finished"; a run that exits with another status, is killed
+by a signal, prints no JSON, or outlives its cap by a minute is an error, and the suite exits 1.
+--smoke runs a tiny suite (for the test suite).
 """
-import argparse, csv, json, os, random, subprocess, sys, tempfile
+import argparse, csv, json, os, random, signal, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "examples", "data")
@@ -27,6 +30,38 @@ STRATEGIES = [
     ("2-threads", ["--threads", "2"]),
 ]
 SMOKE_STRATEGIES = ["default", "fewest-newest", "in-order", "decreasing", "2-threads"]
+
+
+def failure(cmd, p):
+    """Why the finished process p of cmd is not a run to count (None if it is one)."""
+    if p.returncode < 0:
+        try:
+            how = "killed by " + signal.Signals(-p.returncode).name
+        except ValueError:
+            how = "killed by signal %d" % -p.returncode
+    elif p.returncode != 0:
+        how = "exit status %d" % p.returncode
+    elif not p.stdout.strip():
+        how = "no JSON on stdout"
+    else:
+        return None
+    return "%s: %s: %s" % (" ".join(cmd), how, p.stderr.strip()[-300:])
+
+
+def run(cmd, cap):
+    """Runs cmd (a run capped at `cap` s by its own --time-limit, or 0: not capped); returns (the
+    last stdout line as JSON, or {}; the reason it failed, or None)."""
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=cap + 60 if cap else None)
+    except subprocess.TimeoutExpired:
+        return {}, "%s: still running a minute after its --time-limit %g: killed" % (" ".join(cmd), cap)
+    why = failure(cmd, p)
+    if why:
+        return {}, why
+    try:
+        return json.loads(p.stdout.strip().splitlines()[-1]), None
+    except ValueError:
+        return {}, "%s: the last stdout line is not JSON: %s" % (" ".join(cmd), p.stdout.strip()[-300:])
 
 
 def polycube_mesh(cells, path):
@@ -72,8 +107,12 @@ def random_polycubes(hexcp, count, seed, tmp):
                 cells.append(c)
         path = os.path.join(tmp, "polycube_%d.mesh" % len(out))
         polycube_mesh(cells, path)
-        if subprocess.run([hexcp, "info", path], capture_output=True).returncode == 0:
+        cmd = [hexcp, "info", path]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode == 0:
             out.append(("polycube_%d (%d cubes)" % (len(out), k), path, k + 2, 2))
+        elif p.returncode != 2:  # 2: refused (not a closed 2-manifold); anything else is a failure
+            sys.exit("suite.py: FAILED: " + failure(cmd, p))
     return out
 
 
@@ -101,20 +140,22 @@ def main():
                      ("block_2x2x2", os.path.join(DATA, "block_2x2x2.mesh"), 8, 1)]
         instances += random_polycubes(a.hexcp, 4, a.seed, tmp)
         strategies = STRATEGIES
-    rows, bad = [], []
+    rows, bad, failed = [], [], []
     for (name, path, h, v) in instances:
         counts = {}
         for (sname, flags) in strategies:
             cmd = [a.hexcp, "search", path, "-H", str(h), "-V", str(v), "--json", "--quiet",
                    "--time-limit", str(a.cap)] + flags
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            d = json.loads(p.stdout.strip().splitlines()[-1]) if p.stdout.strip() else {}
+            d, why = run(cmd, a.cap)
+            if why:
+                failed.append(why)
             row = {"instance": name, "strategy": sname, "max_hexes": h, "max_interior": v,
                    "solutions": d.get("solutions"), "complete": d.get("complete"),
                    "nodes": d.get("nodes"), "failures": d.get("failures"), "time_s": d.get("time_s")}
             rows.append(row)
             print("%-28s %-16s %8s meshes %-9s %12s nodes %8.3f s" % (
-                name, sname, row["solutions"], "complete" if row["complete"] else "STOPPED",
+                name, sname, row["solutions"],
+                "FAILED" if why else "complete" if row["complete"] else "STOPPED",
                 row["nodes"], row["time_s"] or 0), flush=True)
             if row["complete"]:
                 counts[sname] = row["solutions"]
@@ -127,9 +168,11 @@ def main():
             w.writerows(rows)
     if a.json:
         json.dump(rows, open(a.json, "w"), indent=1)
-    if bad:
-        for (name, counts) in bad:
-            print("DISAGREE on %s: %s" % (name, counts))
+    for why in failed:
+        print("FAILED: %s" % why)
+    for (name, counts) in bad:
+        print("DISAGREE on %s: %s" % (name, counts))
+    if failed or bad:
         sys.exit(1)
     print("all strategies that finished agree on the number of meshes of all %d instances"
           % len(instances))

@@ -22,30 +22,39 @@ foreach(t IN LISTS HEXCP_SHELL_TESTS)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# The entries below that look for a line of output run through tests/expect_output.py: it
+# requires the exit status too (PASS_REGULAR_EXPRESSION alone would pass a program that prints
+# the line and then fails or crashes). tests/cli/expect_output.sh tests the wrapper itself.
+set(EXPECT_OUTPUT python3 ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.py)
+
 # The example programs, at small levels.
 foreach(ex pyramid_lower_bound spindle_lower_bound)
-  add_test(NAME example.${ex} COMMAND ${ex} --interior 5 --hexes 6 --threads 2)
-  set_tests_properties(example.${ex} PROPERTIES TIMEOUT 120
-    PASS_REGULAR_EXPRESSION "proven here: no mesh with at most 5 interior vertices, none with at most 6 hexahedra")
-  add_test(NAME example.${ex}.help COMMAND ${ex} --help)
-  set_tests_properties(example.${ex}.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: ${ex} \\[--interior K\\]")
+  add_test(NAME example.${ex} COMMAND ${EXPECT_OUTPUT}
+           "proven here: no mesh with at most 5 interior vertices, none with at most 6 hexahedra"
+           $<TARGET_FILE:${ex}> --interior 5 --hexes 6 --threads 2)
+  set_tests_properties(example.${ex} PROPERTIES TIMEOUT 120)
+  add_test(NAME example.${ex}.help COMMAND ${EXPECT_OUTPUT} "usage: ${ex} \\[--interior K\\]"
+           $<TARGET_FILE:${ex}> --help)
   # An unknown argument is refused (status 2), not ignored.
-  add_test(NAME example.${ex}.bad_argument COMMAND sh -c
-    "out=$(\"$0\" --interior 3 --bogus 2>&1); s=$?; echo \"$out\"; test $s -eq 2 && echo \"$out\" | grep -q \"unknown argument '--bogus'\""
-    $<TARGET_FILE:${ex}>)
+  add_test(NAME example.${ex}.bad_argument COMMAND ${EXPECT_OUTPUT} --status 2 "unknown argument '--bogus'"
+           $<TARGET_FILE:${ex}> --interior 3 --bogus)
 endforeach()
 
 # The benchmark harness, in a smoke mode (the cube, two levels).
-add_test(NAME bench.smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/search_levels.py
+add_test(NAME bench.smoke COMMAND ${EXPECT_OUTPUT} "cube.mesh,hexes,1,1,1,True"
+         python3 ${PROJECT_SOURCE_DIR}/bench/search_levels.py
          $<TARGET_FILE:hexcp> ${PROJECT_SOURCE_DIR}/examples/data/cube.mesh --by hexes --from 1 --to 2 --cap 10)
-set_tests_properties(bench.smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "cube.mesh,hexes,1,1,1,True")
-add_test(NAME bench.suite_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/suite.py $<TARGET_FILE:hexcp> --smoke --cap 30)
-set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "all strategies that finished agree")
-add_test(NAME bench.anchor_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/anchor_levels.py $<TARGET_FILE:hexcp>
+set_tests_properties(bench.smoke PROPERTIES TIMEOUT 60)
+add_test(NAME bench.suite_smoke COMMAND ${EXPECT_OUTPUT} "all strategies that finished agree"
+         python3 ${PROJECT_SOURCE_DIR}/bench/suite.py $<TARGET_FILE:hexcp> --smoke --cap 30)
+set_tests_properties(bench.suite_smoke PROPERTIES TIMEOUT 120)
+add_test(NAME bench.anchor_smoke COMMAND ${EXPECT_OUTPUT} "anchor levels: 2 rows"
+         python3 ${PROJECT_SOURCE_DIR}/bench/anchor_levels.py $<TARGET_FILE:hexcp>
          --smoke --series spindle-V --anchor none --cap 30 --out ${CMAKE_CURRENT_BINARY_DIR}/anchor_smoke)
-set_tests_properties(bench.anchor_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "anchor levels: 2 rows")
-add_test(NAME bench.parallel_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/parallel.py $<TARGET_FILE:hexcp> --smoke)
-set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "parallel benchmark: all runs agree")
+set_tests_properties(bench.anchor_smoke PROPERTIES TIMEOUT 60)
+add_test(NAME bench.parallel_smoke COMMAND ${EXPECT_OUTPUT} "parallel benchmark: all runs agree"
+         python3 ${PROJECT_SOURCE_DIR}/bench/parallel.py $<TARGET_FILE:hexcp> --smoke)
+set_tests_properties(bench.parallel_smoke PROPERTIES TIMEOUT 120)
 
 # Gecode's work-stealing DFS with its termination race fixed (docs/gecode-par-dfs-race.md): the
 # plain-Gecode reproducer, on the fixed engine only, must give the exact count (498) in every one
@@ -72,9 +81,10 @@ add_test(NAME style.function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/script
 add_test(NAME style.layering COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/layering.py ${PROJECT_SOURCE_DIR})
 
 # The shelling benchmark harness, in a smoke mode (the table up to 5 hexahedra).
-add_test(NAME bench.shelling_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/shelling.py $<TARGET_FILE:hexcp>
-         table --to 5 --dir ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "5,74,74,True")
+add_test(NAME bench.shelling_smoke COMMAND ${EXPECT_OUTPUT} "5,74,74,True"
+         python3 ${PROJECT_SOURCE_DIR}/bench/shelling.py $<TARGET_FILE:hexcp> table --to 5 --dir ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60)
 # The trapezohedra benchmark, in a smoke mode (the cube and the spindle as trapezohedra, n <= 6 table).
-add_test(NAME bench.trapezohedra_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/trapezohedra.py $<TARGET_FILE:hexcp> --smoke)
-set_tests_properties(bench.trapezohedra_smoke PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "2 boundaries, every mesh a valid ball")
+add_test(NAME bench.trapezohedra_smoke COMMAND ${EXPECT_OUTPUT} "2 boundaries, every mesh a valid ball"
+         python3 ${PROJECT_SOURCE_DIR}/bench/trapezohedra.py $<TARGET_FILE:hexcp> --smoke)
+set_tests_properties(bench.trapezohedra_smoke PROPERTIES TIMEOUT 180)
