@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/geometry.hpp"
@@ -16,6 +17,7 @@
 #include "mesh/hex_mesh.hpp"
 #include "mesh/io.hpp"
 #include "mesh/topology.hpp"
+#include "search/classes.hpp"
 
 namespace hexcp::app {
 
@@ -31,10 +33,16 @@ enum class Verdict { None, Ball, Undecided };
 /// not bipartite, an odd 2-cycle, Euler characteristic not 1): counted,
 /// kept on disk with -o, and the search goes on. Neither (a build without
 /// Regina): the bound stops and says it cannot decide.
+///
+/// With the boundary's symmetry broken the search reports one mesh per
+/// class (search/classes.hpp), so a non-ball mesh found stands for its
+/// class: `classes` (not null then) gives the class's orbit size, the
+/// number of meshes it holds.
 class BallJudge {
  public:
-  BallJudge(const Problem& pb, const std::string& out_dir, int level, SolutionGeometry& geometry)
-      : pb_(pb), out_dir_(out_dir), level_(level), geometry_(geometry) {}
+  BallJudge(const Problem& pb, const std::string& out_dir, int level, SolutionGeometry& geometry,
+            const MeshClasses* classes)
+      : pb_(pb), out_dir_(out_dir), level_(level), geometry_(geometry), classes_(classes) {}
 
   /// The solution callback: false (stop) once the level is decided.
   bool operator()(std::uint64_t, const std::vector<Hex>& h, int interior) {
@@ -59,7 +67,9 @@ class BallJudge {
   Verdict verdict = Verdict::None;
   std::vector<Hex> found;
   int found_interior = 0;
-  std::uint64_t non_balls = 0;
+  /// The non-ball meshes found: their classes (with the symmetry broken,
+  /// else 0 as search's "classes") and the meshes of those classes.
+  std::uint64_t non_ball_classes = 0, non_ball_meshes = 0;
 
  private:
   bool decided(Verdict v) {
@@ -69,11 +79,13 @@ class BallJudge {
   /// A mesh shown not to be a ball is counted and kept on disk (with -o)
   /// for study; the search goes on.
   bool not_a_ball(const std::vector<Hex>& h, int nv) {
-    ++non_balls;
+    ++written_;
+    if (classes_) ++non_ball_classes;
+    non_ball_meshes += classes_ ? classes_->orbit_size(h) : 1;
     if (out_dir_.empty()) return true;
     const std::string path = (std::filesystem::path(out_dir_) /
                               ("level-" + std::to_string(level_) + "-non-ball-" +
-                               std::to_string(non_balls) + ".mesh"))
+                               std::to_string(written_) + ".mesh"))
                                  .string();
     try {
       write_mesh(path, geometry_.place(pb_.boundary(), h, nv));
@@ -87,6 +99,8 @@ class BallJudge {
   const std::string& out_dir_;
   int level_;
   SolutionGeometry& geometry_;
+  const MeshClasses* classes_;
+  std::uint64_t written_ = 0;  ///< non-ball meshes reported (one per class)
 };
 
 /// What one level gave.
@@ -96,10 +110,17 @@ struct Level {
   Verdict verdict = Verdict::None;
   std::vector<Hex> found;
   int found_interior = 0;
-  std::uint64_t non_balls = 0;
+  std::uint64_t non_ball_classes = 0, non_ball_meshes = 0;  ///< as BallJudge's
   std::string written;  ///< where the mesh found was written, if it was
   std::string quality;  ///< its quality line
 };
+
+/// ", 16 non-ball meshes (2 classes)" for the level's line; "" if none.
+std::string non_balls_text(const Level& l) {
+  if (l.non_ball_meshes == 0) return "";
+  return ", " + plural(l.non_ball_meshes, "non-ball mesh", "non-ball meshes") +
+         (l.non_ball_classes ? " (" + plural(l.non_ball_classes, "class", "classes") + ")" : "");
+}
 
 class BoundCommand {
  public:
@@ -128,6 +149,9 @@ class BoundCommand {
   SearchOptions so_;
   SolutionGeometry geometry_;
   QuadMesh boundary_;
+  /// With the boundary's symmetry broken: its classes of meshes, for the
+  /// orbit sizes of the non-ball meshes.
+  std::optional<MeshClasses> classes_;
   int proven_ = -1, undecided_ = -1, minimum_ = -1, upper_ = -1;
   bool interrupted_ = false;
 };
@@ -208,7 +232,7 @@ int BoundCommand::load_boundary() {
   try {
     boundary_ = QuadMesh::from_data(read_mesh(file_));
     const Problem first(boundary_, Limits{0, 0});
-    (void)resolve_rules(first, mo_);
+    if (resolve_rules(first, mo_).breaks_symmetry()) classes_.emplace(boundary_);
     if (!check_user_constraints(first, mo_, "bound")) return exit_usage;
     warn_unsound_rules(first, mo_, "bound");
   } catch (const InputError& e) {
@@ -227,14 +251,15 @@ Level BoundCommand::search_level(int level) {
   if (level == from_)
     for (auto& o : pb.obstructions())
       std::cerr << "hexcp bound: " << file_ << ": no mesh exists: " << o << "\n";
-  BallJudge judge(pb, out_dir_, level, geometry_);
+  BallJudge judge(pb, out_dir_, level, geometry_, classes_ ? &*classes_ : nullptr);
   Level l;
   l.level = level;
   l.st = run_search(pb, mo_, so_, std::ref(judge), print_progress);
   l.verdict = judge.verdict;
   l.found = judge.found;
   l.found_interior = judge.found_interior;
-  l.non_balls = judge.non_balls;
+  l.non_ball_classes = judge.non_ball_classes;
+  l.non_ball_meshes = judge.non_ball_meshes;
   if (l.verdict != Verdict::None) write_found(&l, pb);
   return l;
 }
@@ -261,7 +286,7 @@ void BoundCommand::report_level(const Level& l) {
                                               : "stopped")
         << "   nodes " << st.nodes << ", failures " << st.failures << ", " << std::fixed
         << std::setprecision(2) << st.time_s << " s"
-        << (l.non_balls ? ", " + plural(l.non_balls, "non-ball mesh", "non-ball meshes") : "")
+        << non_balls_text(l)
         << (l.written.empty() ? "" : ", written to " + l.written + " (" + l.quality + ")")
         << (st.rules.breaks_symmetry() ? ", symmetry of the boundary broken (" + std::to_string(st.group_order) +
                                              " automorphisms)"
@@ -277,7 +302,8 @@ void BoundCommand::report_level(const Level& l) {
       .unum("nodes", st.nodes)
       .unum("failures", st.failures)
       .real("time_s", st.time_s)
-      .unum("non_ball_meshes", l.non_balls)
+      .unum("non_ball_classes", l.non_ball_classes)
+      .unum("non_ball_meshes", l.non_ball_meshes)
       .str("symmetry", st.rules.symmetry_name())
       .num("group_order", st.group_order);
   std::cout << j.dump() << std::endl;

@@ -47,4 +47,17 @@ with open(dst, "w") as f:
 PY
 out="$(timeout 20 "$hexcp" bound "$tmp/odd.mesh" --by hexes --to 30 --json -q 2>/dev/null)"
 [[ "$(field proven_none_up_to <<<"$out")" == 30 ]] || fail "odd boundary: $out"
+
+# non-ball meshes under --symmetry boundary (the default): the solid torus ring's meshes with at
+# most 10 hexahedra and no interior vertex are not balls. The search reports one mesh per class;
+# bound counts the classes and their meshes (the orbit sizes' sum), which search -H 10 -V 0 gives
+# as "classes" and "solutions" (2 classes of 4 and 1: 5 meshes)
+"$hexcp" bound "$data/torus_ring.mesh" --by hexes --from 10 --to 10 -V 0 --json -q >"$tmp/bound" 2>"$tmp/human"
+"$hexcp" search "$data/torus_ring.mesh" -H 10 -V 0 --symmetry boundary --json -q >"$tmp/search" 2>/dev/null
+level="$(head -n 1 "$tmp/bound")"
+classes="$(field classes <"$tmp/search")" meshes="$(field solutions <"$tmp/search")"
+[[ "$classes" -lt "$meshes" ]] || fail "torus ring: expected classes of several meshes: $(cat "$tmp/search")"
+[[ "$(field non_ball_classes <<<"$level")" == "$classes" ]] || fail "torus ring non-ball classes: $level"
+[[ "$(field non_ball_meshes <<<"$level")" == "$meshes" ]] || fail "torus ring non-ball meshes: $level"
+grep -q "$meshes non-ball meshes ($classes classes)" "$tmp/human" || fail "torus ring: $(cat "$tmp/human")"
 echo "bound.sh: ok"
