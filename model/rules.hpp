@@ -88,10 +88,10 @@ struct RulePost {
 };
 
 struct RuleDescriptor {
-  std::string name;     ///< as reported ("rules" in --json), e.g. "manifold"
-  std::string flag;     ///< the switch's stem: --no-FLAG (On), --FLAG (Off), both (Balls); "" if none
-  std::string help;     ///< what switching it does, for --help
-  std::string section;  ///< the thesis section it comes from, or "user constraint"
+  std::string name{};     ///< as reported ("rules" in --json), e.g. "manifold"
+  std::string flag{};     ///< the switch's stem: --no-FLAG (On), --FLAG (Off), both (Balls); "" if none
+  std::string help{};     ///< what switching it does, for --help
+  std::string section{};  ///< the thesis section it comes from, or "user constraint"
   RuleDefault by_default = RuleDefault::On;
   RuleKind kind = RuleKind::Pruning;
   /// The boundary's automorphisms map the meshes it allows to meshes it
@@ -99,7 +99,7 @@ struct RuleDescriptor {
   bool boundary_invariant = true;
   /// When this rule is on, it also enforces the named rule, which is then
   /// not posted (still reported: its rule holds).
-  std::string replaces;
+  std::string replaces{};
   /// Adds the parts of the partial-mesh state the rule reads. Null: none.
   void (*parts)(const Problem&, PartialMesh::Parts*) = nullptr;
   /// Whether the rule is sound for a boundary, and why. Null: always.
