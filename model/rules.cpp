@@ -107,7 +107,7 @@ using K = RuleKind;
 using R = RuleDefault;
 
 /// The built-in rules, in the order the model posts them: one entry each.
-std::vector<RuleDescriptor> builtin_rules() {
+std::list<RuleDescriptor> builtin_rules() {
   // clang-format off
   return {
     {.name = "edge-diagonal-disjoint", .section = "thesis 4.1.2", .by_default = R::Always,
@@ -159,8 +159,8 @@ std::vector<RuleDescriptor> builtin_rules() {
   // clang-format on
 }
 
-std::vector<RuleDescriptor>& registry() {
-  static std::vector<RuleDescriptor> r = builtin_rules();
+std::list<RuleDescriptor>& registry() {
+  static std::list<RuleDescriptor> r = builtin_rules();
   return r;
 }
 
@@ -200,7 +200,7 @@ void drop_unsound_symmetry(RuleSet* r) {
 
 }  // namespace
 
-const std::vector<RuleDescriptor>& rule_registry() { return registry(); }
+const std::list<RuleDescriptor>& rule_registry() { return registry(); }
 
 const RuleDescriptor* find_rule(const std::string& name) {
   for (const RuleDescriptor& r : registry())
@@ -220,7 +220,7 @@ RuleRegistration::RuleRegistration(RuleDescriptor d) : name_(d.name) {
 }
 
 RuleRegistration::~RuleRegistration() {
-  std::erase_if(registry(), [&](const RuleDescriptor& r) { return r.name == name_; });
+  registry().remove_if([&](const RuleDescriptor& r) { return r.name == name_; });
 }
 
 bool on_by_default(const RuleDescriptor& r, const QuadMesh& boundary) {
@@ -297,7 +297,6 @@ RuleSet resolve_rules(const Problem& pb, const ModelOptions& opt) {
   drop_unsound_symmetry(&r);
   for (const RuleDescriptor* d : r.on)
     if (d->parts) d->parts(pb, &r.parts);
-  r.precedence = opt.precedence;
   r.front = front_heuristic(opt.front).name();
   const branch::VertexOrder* vo = branch::find_vertex_order(opt.vertex_order);
   if (!vo) throw InputError("unknown vertex order '" + opt.vertex_order + "'");

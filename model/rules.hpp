@@ -17,6 +17,7 @@
 // propagators/, and one line in rule_registry() (docs/extending.md).
 #pragma once
 
+#include <list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,8 +46,8 @@ enum class Symmetry { None, Boundary, LexLeader };
 
 struct ModelOptions;
 
-/// When a rule is on (its switch can always override the default, but for
-/// Always and Chosen rules, which have no switch of their own).
+/// When a rule is on. A switch overrides the default of On, Off and Balls
+/// rules; Always, Data and Chosen rules have no switch of their own.
 enum class RuleDefault {
   Always,  ///< every model posts it (no switch)
   On,      ///< on unless switched off (--no-FLAG)
@@ -117,8 +118,9 @@ struct RuleDescriptor {
   Gecode::ExecStatus (*post)(const RulePost&) = nullptr;
 };
 
-/// Every rule, in the order the model posts them.
-const std::vector<RuleDescriptor>& rule_registry();
+/// Every rule, in the order the model posts them (a list: a registration
+/// moves no descriptor, so the RuleSets made before it stay valid).
+const std::list<RuleDescriptor>& rule_registry();
 /// The rule named so, or null.
 const RuleDescriptor* find_rule(const std::string& name);
 /// The descriptor of the rule whose switch stem is `flag`, or null.
@@ -195,7 +197,6 @@ class RuleSet {
   /// Why a requested symmetry breaking is not done (empty if it is, or
   /// none was asked for).
   std::string symmetry_dropped;
-  Precedence precedence = Precedence::Builtin;
   std::string front, vertex_order, value_order;
 
   bool has(const std::string& rule) const;
