@@ -1,6 +1,5 @@
 // hexcp — geometry: untangling by a regularised barrier and Newton's method.
 #include "geometry/untangle.hpp"
-#include "geometry/untangle_energy.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -71,6 +70,17 @@ double frame_energy(const Eigen::Matrix3d& j, double eps, double theta,
                               t * a2 * c * c.transpose() + t * a1 * hd) +
                theta * (b2 * c * c.transpose() + b1 * hd);
   }
+  return value;
+}
+
+double frame_energy(const std::array<double, 9>& j, double eps, double theta, std::array<double, 9>* gradient,
+                    std::array<double, 81>* hessian) {
+  const Eigen::Map<const Eigen::Matrix3d> jm(j.data());
+  Eigen::Matrix<double, 9, 1> g;
+  Eigen::Matrix<double, 9, 9> h;
+  const double value = frame_energy(Eigen::Matrix3d(jm), eps, theta, gradient ? &g : nullptr, hessian ? &h : nullptr);
+  if (gradient) Eigen::Map<Eigen::Matrix<double, 9, 1>>(gradient->data()) = g;
+  if (hessian) Eigen::Map<Eigen::Matrix<double, 9, 9>>(hessian->data()) = h;
   return value;
 }
 

@@ -38,6 +38,7 @@
 // valid, the last one.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -74,5 +75,18 @@ struct UntangleResult {
 UntangleResult untangle(const std::vector<Vec3>& boundary, const std::vector<Hex>& hexes,
                         int num_vertices, const UntangleOptions& options = {},
                         const std::vector<Vec3>* start = nullptr);
+
+namespace untangle_detail {
+
+/// chi(D, eps) without cancellation for D << 0.
+double chi(double d, double eps);
+
+/// f(J) above, J's entries column by column (j[k] = J(k % 3, k / 3)); with
+/// `gradient` and `hessian` (not projected, column-major) with respect to
+/// those entries. For the unit test of the Newton steps.
+double frame_energy(const std::array<double, 9>& j, double eps, double theta,
+                    std::array<double, 9>* gradient = nullptr, std::array<double, 81>* hessian = nullptr);
+
+}  // namespace untangle_detail
 
 }  // namespace hexcp

@@ -3,7 +3,7 @@ include(doctest)
 file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hexcp_tests main.cpp oracle.cpp ${HEXCP_TEST_SOURCES})
 target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcp_tests PRIVATE hexcp_simplify hexcp_search hexcp_shelling hexcp_geometry Eigen3::Eigen doctest::doctest)
+target_link_libraries(hexcp_tests PRIVATE hexcp_simplify hexcp_search hexcp_shelling hexcp_geometry doctest::doctest)
 hexcp_precompile(hexcp_tests <doctest/doctest.h>)
 # main.cpp defines doctest's implementation before it includes doctest.h.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

@@ -3,11 +3,12 @@
 // blocks, and meshes with no valid placement reported as such.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
 #include "geometry/untangle.hpp"
-#include "geometry/untangle_energy.hpp"
 #include "search_util.hpp"
 
 using namespace hexcp;
@@ -56,24 +57,26 @@ std::vector<Vec3> scattered(const std::vector<Vec3>& boundary, int num_vertices,
 TEST_CASE("untangle: the frame energy's gradient and Hessian match finite differences") {
   unsigned seed = 7;
   for (int trial = 0; trial < 20; ++trial) {
-    Eigen::Matrix3d j;
-    for (int k = 0; k < 9; ++k) j(k % 3, k / 3) = 2 * uniform(&seed) - 1;
+    std::array<double, 9> j;  // column by column
+    for (double& x : j) x = 2 * uniform(&seed) - 1;
     const double eps = trial % 2 ? 0.3 : 1e-3;  // j's determinant is of either sign
-    Eigen::Matrix<double, 9, 1> g;
-    Eigen::Matrix<double, 9, 9> h;
+    std::array<double, 9> g;
+    std::array<double, 81> h;
     untangle_detail::frame_energy(j, eps, 0.2, &g, &h);
+    double gmax = 0, hmax = 0;
+    for (double x : g) gmax = std::max(gmax, std::abs(x));
+    for (double x : h) hmax = std::max(hmax, std::abs(x));
     const double step = 1e-6;
     for (int k = 0; k < 9; ++k) {
-      Eigen::Matrix3d a = j, b = j;
-      a(k % 3, k / 3) += step;
-      b(k % 3, k / 3) -= step;
-      Eigen::Matrix<double, 9, 1> ga, gb;
+      std::array<double, 9> a = j, b = j;
+      a[k] += step;
+      b[k] -= step;
+      std::array<double, 9> ga, gb;
       const double fa = untangle_detail::frame_energy(a, eps, 0.2, &ga);
       const double fb = untangle_detail::frame_energy(b, eps, 0.2, &gb);
-      const double scale = 1 + g.cwiseAbs().maxCoeff();
-      CHECK(std::abs((fa - fb) / (2 * step) - g[k]) <= 1e-5 * scale);
-      const Eigen::Matrix<double, 9, 1> col = (ga - gb) / (2 * step);
-      CHECK((col - h.col(k)).cwiseAbs().maxCoeff() <= 1e-4 * (1 + h.cwiseAbs().maxCoeff()));
+      CHECK(std::abs((fa - fb) / (2 * step) - g[k]) <= 1e-5 * (1 + gmax));
+      for (int i = 0; i < 9; ++i)  // column k of the Hessian
+        CHECK(std::abs((ga[i] - gb[i]) / (2 * step) - h[k * 9 + i]) <= 1e-4 * (1 + hmax));
     }
   }
   // chi is positive and continuous through 0, and close to max(D, 0) for small eps.
