@@ -286,6 +286,7 @@ TEST_CASE("search: a mesh is a solved space that Gecode's own engine returns, on
   // node, not a failure, so the driver's figures are the engine's.
   const Problem pb(boundary("block_2x2x1.mesh"), Limits{12, 4});
   Gecode::Search::Options o;
+  o.clone = false;  // the engine takes the root
   Gecode::DFS<HexSpace> engine(new HexSpace(pb, ModelOptions{}), o);
   std::set<Canon> found;
   std::uint64_t solutions = 0;
