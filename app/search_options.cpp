@@ -9,7 +9,6 @@
 #include <limits>
 #include <string_view>
 #include <thread>
-#include <tuple>
 
 #include "app/commands.hpp"
 #include "mesh/error.hpp"
