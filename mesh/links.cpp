@@ -42,8 +42,11 @@ int faces_at(const Hex& h, int a, int b, Face* out) {
 /// number of groups, and the number of distinct such faces.
 std::pair<int, int> groups(const std::vector<const Hex*>& at, int a, int b) {
   const int n = static_cast<int>(at.size());
-  std::vector<Face> faces;
-  std::vector<int> owner;
+  // Scratch kept per thread: the manifold rule asks at many nodes.
+  thread_local std::vector<Face> faces;
+  thread_local std::vector<int> owner, up;
+  faces.clear();
+  owner.clear();
   for (int i = 0; i < n; ++i) {
     Face f[3];
     const int k = faces_at(*at[i], a, b, f);
@@ -52,7 +55,7 @@ std::pair<int, int> groups(const std::vector<const Hex*>& at, int a, int b) {
       owner.push_back(i);
     }
   }
-  std::vector<int> up(n);
+  up.resize(n);
   std::iota(up.begin(), up.end(), 0);
   int count = n, distinct = 0;
   for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -74,8 +77,10 @@ std::pair<int, int> groups(const std::vector<const Hex*>& at, int a, int b) {
 }  // namespace
 
 VertexLink vertex_link(std::span<const Hex> hexes, int v) {
-  std::vector<const Hex*> at;
-  std::vector<int> neighbours;
+  thread_local std::vector<const Hex*> at;
+  thread_local std::vector<int> neighbours;
+  at.clear();
+  neighbours.clear();
   for (const Hex& h : hexes) {
     if (!has(h, v)) continue;
     at.push_back(&h);
@@ -89,7 +94,8 @@ VertexLink vertex_link(std::span<const Hex> hexes, int v) {
 }
 
 int edge_fan_components(std::span<const Hex> hexes, int a, int b) {
-  std::vector<const Hex*> at;
+  thread_local std::vector<const Hex*> at;
+  at.clear();
   for (const Hex& h : hexes)
     if (has_edge(h, a, b)) at.push_back(&h);
   return groups(at, a, b).first;

@@ -136,7 +136,9 @@ Closing closing(const PartialMesh& m, const Hex& h) {
 bool Manifold::closes_pinch(const PartialMesh& m, const Hex& h) {
   const Closing c = closing(m, h);
   if (!c.vertices && !c.edges) return false;
-  std::vector<Hex> all = m.hexes();
+  thread_local std::vector<Hex> all;  // reused: no allocation per node
+  all.clear();
+  for (int k = 0; k < m.num_hexes(); ++k) all.push_back(m.hex(k));
   all.push_back(h);
   for (int e = 0; e < 12; ++e)
     if (c.edges >> e & 1u && edge_fan_components(all, h[cube::edges[e][0]], h[cube::edges[e][1]]) != 1)
