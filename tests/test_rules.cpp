@@ -21,6 +21,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "state/glue_candidates.hpp"
 #include "mesh/hex_pattern.hpp"
@@ -37,6 +38,8 @@
 #include "propagators/z2_homology.hpp"
 #include "model/rules.hpp"
 #include "model_util.hpp"
+#include "lattice_polycube.hpp"
+#include "polycube.hpp"
 #include "rule_space.hpp"
 #include "search_util.hpp"
 
@@ -564,4 +567,42 @@ TEST_CASE("rules: every switchable rule is named by its switch, and unknown name
   // The registry's rules all have distinct names.
   std::set<std::string> names;
   for (const RuleDescriptor& r : rule_registry()) CHECK(names.insert(r.name).second);
+}
+
+TEST_CASE("rules: the glue candidates, counted word by word, are the per-pair counts (rows of one and two words)") {
+  // The look-ahead and the front heuristic read these counts; here they are
+  // recounted from PairRelations::forbidden_into pair by pair, on partial
+  // meshes of random walks, with labels in one word (the 3x1x1 block) and
+  // in two (a 6x4x1 block: 70 boundary vertices, related by its edges and
+  // diagonals in both words).
+  std::vector<test::Cell> slab;
+  for (const test::Cell& c : test::block(6, 4, 1)) slab.push_back(c);
+  const QuadMesh wide = QuadMesh::from_data(test::polycube_surface(slab, "6x4x1 block"));
+  for (const auto& [b, h, v] : {std::tuple{boundary("block_3x1x1.mesh"), 8, 4}, std::tuple{wide, 30, 8}}) {
+    const Problem pb(b, Limits{h, v});
+    CAPTURE(pb.words());
+    int records = 0;
+    for (const Scenario& sc : walk_scenarios(pb, 13, 30)) {
+      RuleSpace s(pb, PartialMesh::Parts{});
+      for (const Hex& x : sc.placed) REQUIRE(s.fold(x));
+      const PartialMesh& m = s.mesh();
+      const int limit = std::min(m.label_limit(), m.labels_used() + 1);
+      for (int r = 0; r < m.front().records(); ++r) {
+        if (!m.front().is_open(r)) continue;
+        const auto g = glued_labels(m, r);
+        const auto counts = glue_candidates(m, r);
+        for (int j = 4; j < 8; ++j) {
+          bits::Word forb[bits::words_for(Problem::max_labels)] = {};
+          glued_relation_forbidden(m, g, j, forb);
+          int expected = 0;
+          for (int label = 0; label < limit; ++label)
+            expected += !bits::test(forb, label) && std::find(g.begin(), g.end(), label) == g.end();
+          CHECK(counts[j - 4] == expected);
+        }
+        ++records;
+      }
+    }
+    CHECK(records > 100);
+  }
+  CHECK(Problem(wide, Limits{30, 8}).words() == 2);
 }
