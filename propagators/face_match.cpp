@@ -12,16 +12,6 @@ namespace hexcp::prop {
 
 namespace {
 
-/// Records a modification event: false if it failed.
-inline bool note(ModEvent me, bool* changed) {
-  if (me != ME_GEN_NONE) *changed = true;
-  return !me_failed(me);
-}
-
-}  // namespace
-
-namespace {
-
 /// The directed diagonals (bit 4 * face + d) from a glued vertex to a free one.
 constexpr unsigned glued_diagonals() {
   unsigned m = 0;
@@ -104,8 +94,8 @@ ExecStatus FaceMatch::fixed_diagonal(Space& home, int f, int d, bool* changed) {
     // The face is open quad q: its sides are q's, in q's wanted order.
     int rot;
     const FrontQuad& q = m.front()[m.front().find(a, c, &rot)];
-    if (!note(x_[s1].eq(home, q.v[(rot + 1) & 3]), changed)) return ES_FAILED;
-    if (!note(x_[s3].eq(home, q.v[(rot + 3) & 3]), changed)) return ES_FAILED;
+    if (!note_event(x_[s1].eq(home, q.v[(rot + 1) & 3]), changed)) return ES_FAILED;
+    if (!note_event(x_[s3].eq(home, q.v[(rot + 3) & 3]), changed)) return ES_FAILED;
     resolved_ |= 1u << f;
     return ES_OK;
   }
@@ -122,7 +112,7 @@ ExecStatus FaceMatch::fixed_diagonal(Space& home, int f, int d, bool* changed) {
       if (bits::test(dq, x_[t].val())) return ES_FAILED;
     } else {
       BitRanges it(dq, m.label_limit());
-      if (!note(x_[t].minus_r(home, it, false), changed)) return ES_FAILED;
+      if (!note_event(x_[t].minus_r(home, it, false), changed)) return ES_FAILED;
     }
     new_sides_ |= bit;
   }
@@ -141,7 +131,7 @@ ExecStatus FaceMatch::half_diagonal(Space& home, int bit, int u, int s1, int w, 
     m.relations().quad_diagonals_into(closed, a);
     bits::and_not_into(closed, m.front().open_partners(a), wd);
     BitRanges it(closed, m.label_limit());
-    if (!note(x_[w].minus_r(home, it, false), changed)) return ES_FAILED;
+    if (!note_event(x_[w].minus_r(home, it, false), changed)) return ES_FAILED;
   }
   // Partners through open quads, while the sides can still be the quad's.
   bool ok = true;
@@ -150,7 +140,7 @@ ExecStatus FaceMatch::half_diagonal(Space& home, int bit, int u, int s1, int w, 
     const int c = q[(i + 2) & 3];
     if (!ok || !x_[w].in(c)) return;
     if (x_[s1].in(static_cast<int>(q[(i + 1) & 3])) && x_[s3].in(static_cast<int>(q[(i + 3) & 3]))) return;
-    ok = note(x_[w].nq(home, c), changed);
+    ok = note_event(x_[w].nq(home, c), changed);
   });
   return ok ? ES_OK : ES_FAILED;
 }

@@ -37,6 +37,12 @@ namespace hexcp::prop {
 /// The 8 variables of the hexahedron under construction.
 using HexVars = Gecode::IntVarArgs;
 
+/// Records a modification event of a rule's pruning: false if it failed.
+inline bool note_event(Gecode::ModEvent me, bool* changed) {
+  if (me != Gecode::ME_GEN_NONE) *changed = true;
+  return !Gecode::me_failed(me);
+}
+
 /// Whether a rule is sound for a boundary: 1 yes, 0 no, -1 not known; and
 /// the reason, a clause ("every mesh of a ball has ...").
 struct Soundness {

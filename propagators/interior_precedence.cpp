@@ -9,16 +9,6 @@ using namespace Gecode;
 
 namespace hexcp::prop {
 
-namespace {
-
-/// Records a modification event: false if it failed.
-inline bool note(ModEvent me, bool* changed) {
-  if (me != ME_GEN_NONE) *changed = true;
-  return !me_failed(me);
-}
-
-}  // namespace
-
 InteriorPrecedence::InteriorPrecedence(Home home, const HexVars& x, const MeshStateView& s, int hex)
     : HexRule(home, x, s, hex, Int::PC_INT_BND), first_fresh_(s.mesh().labels_used()) {}
 
@@ -37,7 +27,7 @@ ExecStatus InteriorPrecedence::need_earlier(Space& home, int j, int maybe, bool*
   if (maybe < t) return ES_FAILED;
   if (maybe > t) return ES_OK;
   for (int i = 4; i < j; ++i)
-    if (x_[i].max() >= first_fresh_ && !note(x_[i].gq(home, first_fresh_), changed)) return ES_FAILED;
+    if (x_[i].max() >= first_fresh_ && !note_event(x_[i].gq(home, first_fresh_), changed)) return ES_FAILED;
   return ES_OK;
 }
 
@@ -49,11 +39,11 @@ ExecStatus InteriorPrecedence::filter(Space& home) {
     Int::IntView& v = x_[j];
     if (v.max() >= f0) {
       // Fresh labels only within [f0 + sure, f0 + maybe].
-      if (!note(v.lq(home, f0 + maybe), &changed)) return ES_FAILED;
-      if (v.min() >= f0 && !note(v.gq(home, f0 + sure), &changed)) return ES_FAILED;
+      if (!note_event(v.lq(home, f0 + maybe), &changed)) return ES_FAILED;
+      if (v.min() >= f0 && !note_event(v.gq(home, f0 + sure), &changed)) return ES_FAILED;
       if (v.min() < f0 && sure > 0) {
         Iter::Ranges::Singleton r(f0, f0 + sure - 1);
-        if (!note(v.minus_r(home, r, false), &changed)) return ES_FAILED;
+        if (!note_event(v.minus_r(home, r, false), &changed)) return ES_FAILED;
       }
     }
     if (v.assigned() && v.val() >= f0) GECODE_ES_CHECK(need_earlier(home, j, maybe, &changed));
