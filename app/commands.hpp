@@ -19,6 +19,9 @@ int cmd_untangle(const std::vector<std::string>& args);
 int cmd_shell(const std::vector<std::string>& args);
 int cmd_table(const std::vector<std::string>& args);
 int cmd_mesh(const std::vector<std::string>& args);
+// Erickson's construction (construct/): app/buffer_cells_cmd.cpp, app/construct_cmd.cpp.
+int cmd_buffer_cells(const std::vector<std::string>& args);
+int cmd_construct(const std::vector<std::string>& args);
 
 /// Exit status for bad input or usage.
 constexpr int exit_usage = 2;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/construct_run.hpp"
 #include "app/json.hpp"
 #include "app/search_options.hpp"
 #include "app/shelling_common.hpp"
@@ -29,6 +30,8 @@ struct MeshRun {
   bool json = false, quiet = false, overwrite = false;
   std::string weights, fallback;
   long long fallback_after = 0;  ///< checked, then opt.later_after
+  bool construct = true;         ///< no mesh found: Erickson's construction
+  double construct_after_s = 30; ///< with --time-limit 0: give the search this long
   shell::MeshSearchOptions opt;
   SimplifyOptions simplify;  ///< time_limit_s 0: no simplification
 };
@@ -77,7 +80,8 @@ bool read_mesh_numbers(const po::variables_map& vm, MeshRun* r) {
                           &r->fallback_after) &&
          seconds_option(vm, "simplify", "mesh", &r->simplify.time_limit_s, "no simplification") &&
          integer_in_range(vm, "cavity-size", 2, 30, "mesh", &r->simplify.max_cavity) &&
-         seconds_option(vm, "cavity-time", "mesh", &r->simplify.cavity_time_s, "");
+         seconds_option(vm, "cavity-time", "mesh", &r->simplify.cavity_time_s, "") &&
+         seconds_option(vm, "construct-after", "mesh", &r->construct_after_s, "wait for the search");
 }
 
 /// The options' ranges (and the weights parsed); false with a message.
@@ -122,6 +126,10 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "with --simplify: hexahedra per cavity at most (2..30)")(
       "cavity-time", po::value<std::string>()->default_value("2"),
       "with --simplify: seconds of exhaustive search per cavity at most (above 0)")(
+      "construct-after", po::value<std::string>()->default_value("30"),
+      "with --time-limit 0: if the search has found no mesh in S seconds, stop it and construct one "
+      "(hexcp construct; 0: wait for the search)")(
+      "no-construct", "when the search finds no mesh, do not fall back to Erickson's construction")(
       "output,o", po::value(&r->out_dir), "write each better mesh to DIR/mesh.mesh")(
       "overwrite", "with -o: remove a mesh.mesh already in DIR first")(
       "json", "last stdout line: one JSON object with the statistics")(
@@ -139,6 +147,8 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
   r->json = vm.count("json") > 0;
   r->quiet = vm.count("quiet") > 0;
   r->overwrite = vm.count("overwrite") > 0;
+  r->construct = vm.count("no-construct") == 0;
+  if (r->construct && r->opt.time_limit_s <= 0) r->opt.give_up_s = r->construct_after_s;
   return true;
 }
 
@@ -183,8 +193,27 @@ void report_simplified(const SimplifyStats& s, std::ostream& human, int nb, Json
       .real("simplify_s", s.time_s);
 }
 
+/// No mesh found: Erickson's construction (hexcp construct), checked and
+/// written to DIR/mesh.mesh; *error says why not.
+std::unique_ptr<ConstructRun> construct_fallback(const MeshRun& r, const QuadMesh& boundary, std::string* error) {
+  const construct::TemplateSet templates = construct::TemplateSet::builtin();
+  ConstructRunOptions o;
+  o.family = templates.smaller_family();
+  auto c = std::make_unique<ConstructRun>(run_construct(boundary, templates, o));
+  if (!c->error.empty()) {
+    *error = c->error;
+    return c;
+  }
+  try {
+    if (!r.out_dir.empty()) write_mesh((std::filesystem::path(r.out_dir) / "mesh.mesh").string(), c->mesh);
+  } catch (const std::exception& e) {
+    *error = e.what();
+  }
+  return c;
+}
+
 void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const SimplifyStats& simplified,
-                 std::ostream& human, const std::string& error, int nb) {
+                 const ConstructRun* constructed, std::ostream& human, const std::string& error, int nb) {
   const shell::MeshFound* best = st.found.empty() ? nullptr : &st.found.back();
   if (best)
     human << (st.interrupted ? "INTERRUPTED; " : "") << "mesh: "
@@ -193,9 +222,14 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
           << " from the table), " << plural(best->num_vertices - nb, "interior vertex", "interior vertices")
           << ", found after " << std::fixed << std::setprecision(2) << best->time_s
           << " s\n";
-  else
+  else if (!constructed)
     human << (st.interrupted ? "INTERRUPTED: " : "") << "no mesh found"
           << (st.exhausted ? " (the search ran out of regions)" : "") << "\n";
+  if (constructed) {
+    human << "no mesh by the search in " << std::fixed << std::setprecision(1) << st.time_s
+          << " s: constructed one instead (Erickson's construction, hexcp construct)\n";
+    report_construct(*constructed, human);
+  }
   if (st.restarted_after >= 0)
     human << "  no mesh after " << st.restarted_after
           << " regions expanded: searched again from the boundary with the --fallback scores added\n";
@@ -209,7 +243,12 @@ void report_mesh(const MeshRun& r, const shell::MeshSearchStats& st, const Simpl
   if (!r.json) return;
   Json j;
   if (simplify) report_simplified(simplified, human, nb, &j);
-  j.boolean("found", best != nullptr);
+  j.boolean("found", best != nullptr || (constructed && constructed->error.empty()))
+      .boolean("constructed", constructed != nullptr);
+  if (constructed) j.object("construction", construct_json(*constructed));
+  if (constructed && constructed->error.empty())
+    j.num("hexes", constructed->stats.hexes)
+        .num("interior_vertices", constructed->stats.vertices - nb);
   if (best)
     j.num("hexes", static_cast<long long>(best->hexes.size()))
         .num("interior_vertices", best->num_vertices - nb)
@@ -277,10 +316,12 @@ int cmd_mesh(const std::vector<std::string>& args) {
   SimplifyStats simplified;
   if (!st.found.empty() && !st.interrupted && r.simplify.time_limit_s > 0)
     simplified = simplify_best(r, boundary, st.found.back(), st.time_s, on_found);
-  report_mesh(r, st, simplified, human, error, boundary.num_vertices());
+  std::unique_ptr<ConstructRun> constructed;
+  if (st.found.empty() && !st.interrupted && r.construct) constructed = construct_fallback(r, boundary, &error);
+  report_mesh(r, st, simplified, constructed.get(), human, error, boundary.num_vertices());
   if (st.interrupted || simplified.interrupted) return InterruptGuard::status();
   if (!error.empty()) return 1;
-  return st.found.empty() ? 1 : 0;
+  return st.found.empty() && !constructed ? 1 : 0;
 }
 
 }  // namespace hexcp::app

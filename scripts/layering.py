@@ -6,7 +6,7 @@ file of folder X may include a header of folder Y only if X's library links
 Y's, directly or through another of hexcp's libraries: an include the build
 does not allow (an upward one, or one across rooms) is an error here, as a call
 would be at link time. Eigen may be included in geometry/ only; Gecode not in
-mesh/, geometry/, symmetry/ or shelling/.
+mesh/, geometry/, symmetry/, shelling/ or construct/.
 
   scripts/layering.py SOURCE_DIR      exit 0 if every include is allowed
 """
@@ -16,7 +16,7 @@ from pathlib import Path
 
 LINK = re.compile(r"target_link_libraries\(\s*(hexcp_\w+)\s+([^)]*)\)", re.S)
 INCLUDE = re.compile(r'^\s*#\s*include\s+[<"]([^>"]+)[>"]', re.M)
-NO_GECODE = {"mesh", "geometry", "symmetry", "shelling"}
+NO_GECODE = {"mesh", "geometry", "symmetry", "shelling", "construct"}
 
 
 def library_links(cmake_text):

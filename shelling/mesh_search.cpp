@@ -145,6 +145,7 @@ class BestFirst {
     if (opt_.interrupt && opt_.interrupt->load()) stats_.interrupted = stopped_ = true;
     const double t = seconds();
     if (opt_.time_limit_s > 0 && t >= opt_.time_limit_s) stopped_ = true;
+    if (opt_.give_up_s > 0 && stats_.found.empty() && t >= opt_.give_up_s) stopped_ = true;
     if (on_progress_ && opt_.progress_every_s > 0 &&
         std::chrono::duration<double>(Clock::now() - last_progress_).count() >= opt_.progress_every_s) {
       last_progress_ = Clock::now();

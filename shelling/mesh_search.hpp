@@ -71,6 +71,9 @@ struct MeshSearchOptions {
   std::uint64_t later_after = 0;
   CompletionOptions completion;       ///< how a table hit is finished
   double time_limit_s = 0;            ///< 0: stop at the first mesh
+  /// Stop without a mesh after this many seconds if none was found (0:
+  /// never): `hexcp mesh` then falls back to the construction.
+  double give_up_s = 0;
   const std::atomic<bool>* interrupt = nullptr;
   double progress_every_s = 0;
 };

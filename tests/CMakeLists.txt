@@ -3,7 +3,7 @@ include(doctest)
 file(GLOB HEXCP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(hexcp_tests main.cpp oracle.cpp ${HEXCP_TEST_SOURCES})
 target_include_directories(hexcp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexcp_tests PRIVATE hexcp_simplify hexcp_search hexcp_shelling hexcp_geometry doctest::doctest)
+target_link_libraries(hexcp_tests PRIVATE hexcp_simplify hexcp_search hexcp_shelling hexcp_construct hexcp_geometry doctest::doctest)
 hexcp_precompile(hexcp_tests <doctest/doctest.h>)
 # main.cpp defines doctest's implementation before it includes doctest.h.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
@@ -74,7 +74,8 @@ set_tests_properties(fuzz.readers PROPERTIES TIMEOUT 120)
 # No function outside tests/ longer than 60 lines (scripts/function_length.py), in every folder of
 # C++ code.
 add_test(NAME style.function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_length.py
-         ${PROJECT_SOURCE_DIR} app search mesh geometry state simplify examples model propagators branchers symmetry shelling bench)
+         ${PROJECT_SOURCE_DIR} app search mesh geometry state simplify examples model propagators branchers symmetry shelling
+         construct bench)
 
 # Every include is allowed by the CMake libraries' links (scripts/layering.py): no upward include,
 # none across rooms, Eigen in geometry/ only, no Gecode below the rules.

@@ -1,0 +1,133 @@
+# hexcp buffer-cells, hexcp construct and the fallback of hexcp mesh:
+# the cells are written with their roles; construct meshes the bundled
+# spheres (each result passes check --topology, a ball on the cube) with
+# H = 8n + the cells', writes the boundary's vertices first and nothing on
+# refusal; odd surfaces, tori and bad templates exit 2 naming the cause;
+# mesh falls back to the construction when its search finds nothing.
+#   bash construct.sh HEXCP SOURCE_DIR
+set -euo pipefail
+hexcp="$1"
+src="$2"
+data="$src/examples/data"
+fail() { echo "FAIL (construct.sh): $*" >&2; exit 1; }
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+json() { tail -n 1 "$1" | python3 -c "import json,sys; print(json.load(sys.stdin)$2)"; }
+
+# the cells: 8 types, two families, each a sphere with its counts
+"$hexcp" buffer-cells -o "$tmp/cells" > "$tmp/cells.txt"
+[ "$(ls "$tmp/cells"/cell-*.mesh | wc -l)" = 8 ] || fail "buffer-cells: not 8 cells"
+grep -q "cell-0: erickson, 20 quads, 22 vertices, 1 odd wall" "$tmp/cells.txt" || fail "cell-0's counts"
+grep -q "cell-1: erickson, 22 quads, 24 vertices, 3 odd walls" "$tmp/cells.txt" || fail "cell-1's counts"
+grep -q "cell-4: eppstein, 16 quads, 18 vertices" "$tmp/cells.txt" || fail "cell-4's counts"
+python3 - "$tmp/cells/cells.json" <<'PY'
+import json, sys
+types = json.load(open(sys.argv[1]))
+assert len(types) == 8, len(types)
+for t in types:
+    assert len(t["vertex_roles"]) == t["vertices"] and len(t["quad_roles"]) == t["quads"], t["name"]
+    assert t["quad_roles"].count("top") == 1 and t["quad_roles"].count("bottom") == 6, t["name"]
+PY
+for k in 0 4; do
+  "$hexcp" info "$tmp/cells/cell-$k.mesh" | grep -q "genus 0" || fail "cell-$k is not a sphere"
+done
+
+# construct: the bundled spheres, checked again by hexcp check (the topology
+# of each, bipartite and even 2-cycles, in tests/test_construct.cpp)
+for b in cube spindle pyramid block_2x1x1 block_2x2x2; do
+  "$hexcp" construct "$data/$b.mesh" -o "$tmp/$b.mesh" --geometry place --ball-max-hexes 0 --json > "$tmp/$b.json" 2>/dev/null ||
+    fail "construct $b exited $?"
+  [ "$(json "$tmp/$b.json" '["valid"]')" = True ] || fail "construct $b: not valid"
+  topology=; [ $b = cube ] && topology=--topology  # Regina takes a minute on the pyramid's 1136
+  "$hexcp" check "$data/$b.mesh" "$tmp/$b.mesh" $topology > "$tmp/$b.check" || fail "check $b: $(cat "$tmp/$b.check")"
+  n=$(json "$tmp/$b.json" '["quads"]'); h=$(json "$tmp/$b.json" '["hexes"]'); t=$(json "$tmp/$b.json" '["tet_hexes"]')
+  [ "$t" = $((8 * n)) ] || fail "$b: $t hexahedra in the cone, not 8n = $((8 * n))"
+  grep -q "valid: $h hexahedra" "$tmp/$b.check" || fail "$b: check counts other than $h hexahedra"
+done
+# the boundary's vertices come first, in its order, with its coordinates
+python3 - "$data/pyramid.mesh" "$tmp/pyramid.mesh" <<'PY'
+import sys
+def vertices(path):
+    toks = []
+    for line in open(path):
+        toks += line.split("#", 1)[0].split()
+    i = [t.lower() for t in toks].index("vertices"); n = int(toks[i + 1])
+    return [tuple(float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]) for k in range(n)]
+b, m = vertices(sys.argv[1]), vertices(sys.argv[2])
+assert m[:len(b)] == b, "the boundary's vertices moved"
+PY
+# the ball test and untangling on the cube (444 hexahedra)
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/cube.vtk" --untangle-time 3 > "$tmp/cube.txt" || fail "construct cube .vtk"
+grep -q "ball (Regina)\|this build has no Regina" "$tmp/cube.txt" || fail "no ball test: $(cat "$tmp/cube.txt")"
+grep -q "^written: $tmp/cube.vtk" "$tmp/cube.txt" || fail "cube.vtk not written"
+
+# refusals: exit 2, the cause named, nothing written
+set +e
+"$hexcp" construct "$data/torus_ring.mesh" -o "$tmp/torus.mesh" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 2 ] || fail "torus: exit $s"
+grep -q "not a sphere but of genus 1" "$tmp/err" || fail "torus: $(cat "$tmp/err")"
+[ ! -e "$tmp/torus.mesh" ] || fail "torus: a file was written"
+# an odd sphere: block_2x1x1 (10 quads) grown by P1 at a vertex of degree 4:
+# (c a p x), (c x r b) -> (v a p x), (v x r b) and the new quad (c a v b)
+python3 - "$data/block_2x1x1.mesh" "$tmp/odd.mesh" <<'PY'
+import sys
+toks = []
+for line in open(sys.argv[1]):
+    toks += line.split("#", 1)[0].split()
+low = [t.lower() for t in toks]
+i = low.index("vertices"); n = int(toks[i + 1])
+pts = [[float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]] for k in range(n)]
+i = low.index("quadrilaterals"); m = int(toks[i + 1])
+quads = [[int(x) - 1 for x in toks[i + 2 + 5 * k:i + 6 + 5 * k]] for k in range(m)]
+deg = [sum(v in q for q in quads) for v in range(n)]
+c = next(v for v in range(n) if deg[v] == 4)
+q1 = next(j for j, q in enumerate(quads) if c in q)
+k = quads[q1].index(c); a, x = quads[q1][(k + 1) % 4], quads[q1][(k + 3) % 4]
+q2 = next(j for j, q in enumerate(quads) if c in q and q[(q.index(c) + 1) % 4] == x)
+b = quads[q2][(quads[q2].index(c) + 3) % 4]
+v = n
+pts.append([(pts[c][d] + pts[x][d]) / 2 for d in range(3)])
+for j in (q1, q2):
+    quads[j] = [v if w == c else w for w in quads[j]]
+quads.append([c, a, v, b])
+with open(sys.argv[2], "w") as f:
+    f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts))
+    for p in pts:
+        f.write("%r %r %r 0\n" % tuple(p))
+    f.write("Quadrilaterals\n%d\n" % len(quads))
+    for q in quads:
+        f.write("%d %d %d %d 0\n" % tuple(w + 1 for w in q))
+    f.write("End\n")
+PY
+set +e
+"$hexcp" construct "$tmp/odd.mesh" -o "$tmp/odd-out.mesh" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 2 ] || fail "odd: exit $s"
+grep -q "no mesh exists: an odd number of quads" "$tmp/err" || fail "odd: $(cat "$tmp/err")"
+[ ! -e "$tmp/odd-out.mesh" ] || fail "odd: a file was written"
+set +e
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/x.mesh" --templates "$tmp/cells" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 2 ] || fail "cells as templates: exit $s"
+grep -q "cell-0.mesh: not a valid mesh of its boundary" "$tmp/err" || fail "bad template: $(cat "$tmp/err")"
+mkdir "$tmp/tpl"
+cp "$data/grids/cube.mesh" "$tmp/tpl/"
+set +e
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/x.mesh" --templates "$tmp/tpl" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 2 ] || fail "cube as template: exit $s"
+grep -q "tpl/cube.mesh: its boundary (6 quads) is no buffer cell's surface" "$tmp/err" || fail "template: $(cat "$tmp/err")"
+[ ! -e "$tmp/x.mesh" ] || fail "a file was written on refusal"
+
+# mesh: no mesh by the search (no table, a second) -> the construction
+"$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 -o "$tmp/fb" --json > "$tmp/fb.json" 2>/dev/null ||
+  fail "mesh fallback exited $?"
+[ "$(json "$tmp/fb.json" '["constructed"]')" = True ] || fail "mesh did not construct"
+[ "$(json "$tmp/fb.json" '["found"]')" = True ] || fail "mesh: found false"
+"$hexcp" check "$data/pyramid.mesh" "$tmp/fb/mesh.mesh" > /dev/null || fail "the fallback's mesh fails check"
+set +e
+"$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 --no-construct -q > /dev/null 2>&1; s=$?
+set -e
+[ $s = 1 ] || fail "--no-construct: exit $s"
+echo "construct.sh: ok"
