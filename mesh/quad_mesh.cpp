@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <queue>
 #include <sstream>
+#include <unordered_set>
 
 #include "mesh/error.hpp"
 #include "mesh/graph.hpp"
@@ -308,6 +310,21 @@ void QuadMesh::orient_outward(std::vector<char>* flip) {
   }
   outward_known_ = known;
   reoriented_ = static_cast<int>(std::count(flip->begin(), flip->end(), 1));
+}
+
+std::string repeated_diagonal(const QuadMesh& m) {
+  std::unordered_set<std::uint64_t> seen;
+  for (int q = 0; q < m.num_quads(); ++q)
+    for (int d = 0; d < 2; ++d) {
+      const int a = m.quads()[q][d], c = m.quads()[q][d + 2];
+      const std::uint64_t key =
+          static_cast<std::uint64_t>(std::min(a, c)) << 32 | static_cast<std::uint32_t>(std::max(a, c));
+      if (!seen.insert(key).second)
+        return "the diagonal (" + std::to_string(a + 1) + ", " + std::to_string(c + 1) + ") of quad " +
+               std::to_string(q + 1) +
+               " is the diagonal of another quad: two hexahedra would meet in two opposite vertices of a face";
+    }
+  return "";
 }
 
 }  // namespace hexcp

@@ -81,6 +81,14 @@ class QuadMesh {
   bool outward_known_ = false;
 };
 
+/// "the diagonal (a, c) of quad q is the diagonal of another quad: two
+/// hexahedra would meet in two opposite vertices of a face" (1-based), or
+/// "" if no two quads have a diagonal pair in common. Such a boundary has no
+/// hexahedral mesh: the hexahedra on the two quads would share two vertices
+/// that are a face diagonal of each, hence that face, which is one quad of
+/// each. (The enumeration's Problem says the same.) O(Q).
+std::string repeated_diagonal(const QuadMesh& m);
+
 /// Signed volume enclosed by the quads listed (each split into two
 /// triangles along the diagonal from its first vertex).
 double signed_volume(const std::vector<Vec3>& points, const std::vector<Quad>& quads,

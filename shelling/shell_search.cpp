@@ -23,6 +23,7 @@ void require_even_sphere(const QuadMesh& b) {
     throw InputError(src + "the surface has an odd number of quads (" +
                      std::to_string(b.num_quads()) +
                      "): every set of hexahedra is bounded by an even number");
+  if (const std::string d = repeated_diagonal(b); !d.empty()) throw InputError(src + "no mesh exists: " + d);
 }
 
 namespace {

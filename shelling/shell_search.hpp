@@ -70,7 +70,8 @@ ShellStats shell_search(const QuadMesh& boundary, const ShellOptions& opt,
                         const ShellProgressCallback& on_progress = {});
 
 /// Throws InputError (naming the file) unless the surface is one sphere
-/// with an even number of quads; `what` names the command.
+/// with an even number of quads and no diagonal in two quads (then no mesh
+/// exists: repeated_diagonal in mesh/quad_mesh.hpp).
 void require_even_sphere(const QuadMesh& boundary);
 
 }  // namespace hexcp::shell

@@ -230,9 +230,36 @@ TEST_CASE("pillowing: the cube in 7 hexahedra, the 2x1x1 block in 12, both valid
   CHECK(r.euler == 1);
 }
 
-TEST_CASE("templates: the built-in ones cover the Erickson family; bad ones are refused by name") {
+TEST_CASE("templates: the built-in ones cover both families; bad ones are refused by name") {
   const TemplateSet t = TemplateSet::builtin();
   CHECK(t.missing(CellFamily::Erickson).empty());
+  CHECK(t.missing(CellFamily::Eppstein).empty());
+  // Every configuration's plan (its template mapped and pillowed) is a
+  // valid mesh of the configuration's own surface, with and without pillows.
+  for (CellFamily f : {CellFamily::Erickson, CellFamily::Eppstein})
+    for (const CellConfig& cfg : all_configs(f))
+      for (bool pillow : {true, false}) {
+        CAPTURE(cfg.key());
+        const CellPlan& plan = t.plan(cfg, pillow);
+        const CellSurface surf = cell_surface(cfg);
+        std::map<int, int> to;  // role labels, then interior ones, compacted
+        for (int l : surf.labels) to.emplace(l, static_cast<int>(to.size()));
+        const int nb = static_cast<int>(to.size());
+        std::vector<Quad> quads = surf.quads;
+        for (Quad& q : quads)
+          for (int& v : q) v = to.at(v);
+        std::vector<Hex> hexes = plan.hexes;
+        for (Hex& h : hexes)
+          for (int& v : h) v = v < role::count ? to.at(v) : nb + v - role::count;
+        MeshData data = as_data(quads, nb);  // on the cube: the top (z = 1) outward
+        for (const auto& [l, v] : to) data.points[v] = surf.cube[l];
+        const QuadMesh b = QuadMesh::from_data(data);
+        REQUIRE(b.quads()[0] == quads[0]);
+        const HexMeshReport r = check_hex_mesh(b, hexes, nb + plan.interior, 1);
+        CHECK_MESSAGE(r.valid, (r.failures.empty() ? "" : r.failures[0]));
+        CHECK_FALSE(r.mirrored);
+        CHECK(hexes.size() == plan.from->mesh.hexes.size() + (pillow ? quads.size() : 0));
+      }
   MeshData cube = read_mesh(data_file("grids/cube"));
   cube.source = "not-a-cell.mesh";
   TemplateSet s;
@@ -251,16 +278,20 @@ TEST_CASE("construct: valid meshes of the bundled spheres and of random ones, H 
     inputs.push_back(bundled(n));
   for (unsigned seed = 1; seed <= 20; ++seed) inputs.push_back(random_sphere(100 + seed, 4 + seed % 5));
   int refused = 0;
-  for (const QuadMesh& b : inputs) {
+  for (const QuadMesh& b : inputs)
+    for (CellFamily family : {CellFamily::Erickson, CellFamily::Eppstein}) {
     CAPTURE(b.num_quads());
+    CAPTURE(family_name(family));
+    ConstructOptions o;
+    o.family = family;
     if (const std::string why = construct_refusal(b); !why.empty()) {
       // P1 can make two quads share a diagonal: no mesh exists, as the search's Problem says too.
       CHECK(why.find("is the diagonal of another quad") != std::string::npos);
-      CHECK_THROWS_AS(erickson_construct(b, t), InputError);
-      ++refused;
+      CHECK_THROWS_AS(erickson_construct(b, t, o), InputError);
+      refused += family == CellFamily::Erickson;
       continue;
     }
-    const Construction c = erickson_construct(b, t);
+    const Construction c = erickson_construct(b, t, o);
     const HexMeshReport r = check_hex_mesh(b, c.hexes, c.num_vertices, 3);
     CHECK_MESSAGE(r.valid, (r.failures.empty() ? "" : r.failures[0]));
     CHECK(r.euler == 1);
@@ -270,7 +301,7 @@ TEST_CASE("construct: valid meshes of the bundled spheres and of random ones, H 
     CHECK(c.stats.hexes == expected_hexes(b, c, t));
     CHECK(c.stats.tet_hexes == 8L * b.num_quads());
     for (int v = 0; v < b.num_vertices(); ++v) CHECK(c.points[v].x == b.points()[v].x);
-  }
+    }
   CHECK(refused <= 5);
   if (regina_available()) {
     const QuadMesh cube = bundled("cube");

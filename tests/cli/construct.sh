@@ -106,6 +106,46 @@ set -e
 [ $s = 2 ] || fail "odd: exit $s"
 grep -q "no mesh exists: an odd number of quads" "$tmp/err" || fail "odd: $(cat "$tmp/err")"
 [ ! -e "$tmp/odd-out.mesh" ] || fail "odd: a file was written"
+# two quads with one diagonal: the cube with two opposite faces (a b c d)
+# each cut into (a b c x), (a x c d) around a new vertex x of degree 2
+python3 - "$data/cube.mesh" "$tmp/diag.mesh" <<'PY'
+import sys
+toks = []
+for line in open(sys.argv[1]):
+    toks += line.split("#", 1)[0].split()
+low = [t.lower() for t in toks]
+i = low.index("vertices"); n = int(toks[i + 1])
+pts = [[float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]] for k in range(n)]
+i = low.index("quadrilaterals"); m = int(toks[i + 1])
+quads = [[int(x) - 1 for x in toks[i + 2 + 5 * k:i + 6 + 5 * k]] for k in range(m)]
+used = set()
+for j in range(len(quads)):
+    a, b, c, d = quads[j]
+    if used & {a, b, c, d} or len(used) == 8:
+        continue
+    used |= {a, b, c, d}
+    x = len(pts)
+    pts.append([sum(pts[v][k] for v in (a, c)) / 2 for k in range(3)])
+    quads[j] = [a, b, c, x]
+    quads.append([a, x, c, d])
+with open(sys.argv[2], "w") as f:
+    f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts))
+    for p in pts:
+        f.write("%r %r %r 0\n" % tuple(p))
+    f.write("Quadrilaterals\n%d\n" % len(quads))
+    for q in quads:
+        f.write("%d %d %d %d 0\n" % tuple(w + 1 for w in q))
+    f.write("End\n")
+PY
+for cmd in construct mesh; do
+  out="$tmp/diag-out"; [ $cmd = construct ] && out="$tmp/diag-out.mesh"
+  set +e
+  "$hexcp" $cmd "$tmp/diag.mesh" -o "$out" 2> "$tmp/err"; s=$?
+  set -e
+  [ $s = 2 ] || fail "$cmd on a repeated diagonal: exit $s"
+  grep -q "no mesh exists: the diagonal (.*) of quad .* is the diagonal of another quad" "$tmp/err" || fail "$cmd: $(cat "$tmp/err")"
+  [ ! -e "$out" ] || [ -z "$(ls -A "$out")" ] || fail "$cmd: something was written"
+done
 set +e
 "$hexcp" construct "$data/cube.mesh" -o "$tmp/x.mesh" --templates "$tmp/cells" 2> "$tmp/err"; s=$?
 set -e
