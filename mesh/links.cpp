@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <set>
 
 #include "mesh/hex_pattern.hpp"
 
@@ -58,18 +57,26 @@ std::pair<int, int> groups(const std::vector<const Hex*>& at, int a, int b) {
   up.resize(n);
   std::iota(up.begin(), up.end(), 0);
   int count = n, distinct = 0;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
+  auto join = [&](int i, int j) {
+    const int x = find_root(up, owner[i]), y = find_root(up, owner[j]);
+    if (x != y) up[x] = y, --count;
+  };
+  if (faces.size() > 32) {  // many hexahedra (a whole mesh's vertex): sorted, O(n log n)
+    thread_local std::vector<int> order;
+    order.resize(faces.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [](int i, int j) { return faces[i] < faces[j]; });
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (k == 0 || faces[order[k]] != faces[order[k - 1]]) ++distinct;
+      else join(order[k], order[k - 1]);
+    }
+    return {count, distinct};
+  }
+  for (std::size_t i = 0; i < faces.size(); ++i) {  // the search's few: a scan
     std::size_t j = 0;
     while (j < i && faces[j] != faces[i]) ++j;
-    if (j == i) {
-      ++distinct;
-      continue;
-    }
-    const int x = find_root(up, owner[i]), y = find_root(up, owner[j]);
-    if (x != y) {
-      up[x] = y;
-      --count;
-    }
+    if (j == i) ++distinct;
+    else join(static_cast<int>(i), static_cast<int>(j));
   }
   return {count, distinct};
 }
@@ -107,17 +114,39 @@ bool vertex_pinched(std::span<const Hex> hexes, int v, int nb) {
 }
 
 PinchReport find_pinches(std::span<const Hex> hexes, int nb) {
+  // The hexahedra at each vertex (offsets + one flat array): each vertex's
+  // link and each edge's fan from its own hexahedra, O(H) in all but for
+  // the sort of a busy vertex's faces.
+  int nv = 0;
+  for (const Hex& h : hexes)
+    for (int v : h) nv = std::max(nv, v + 1);
+  std::vector<int> start(nv + 1, 0), at;
+  for (const Hex& h : hexes)
+    for (int v : h) ++start[v + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  at.resize(start[nv]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int i = 0; i < static_cast<int>(hexes.size()); ++i)
+    for (int v : hexes[i]) at[fill[v]++] = i;
   PinchReport r;
-  std::set<int> vertices;
-  std::set<std::array<int, 2>> edges;
-  for (const Hex& h : hexes) {
-    vertices.insert(h.begin(), h.end());
-    for (auto [i, j] : cube::edges) edges.insert({std::min(h[i], h[j]), std::max(h[i], h[j])});
+  std::vector<Hex> local, fan;
+  for (int v = 0; v < nv; ++v) {
+    if (start[v] == start[v + 1]) continue;
+    local.clear();
+    for (int k = start[v]; k < start[v + 1]; ++k) local.push_back(hexes[at[k]]);
+    if (vertex_pinched(local, v, nb)) r.vertices.push_back(v);
+    std::vector<int> ends;  // the edges (v, w), w > v
+    for (const Hex& h : local)
+      for (auto [i, j] : cube::edges)
+        if (h[i] == v || h[j] == v) {
+          const int w = h[i] == v ? h[j] : h[i];
+          if (w > v) ends.push_back(w);
+        }
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    for (int w : ends)
+      if (edge_fan_components(local, v, w) != 1) r.edges.push_back({v, w});
   }
-  for (int v : vertices)
-    if (vertex_pinched(hexes, v, nb)) r.vertices.push_back(v);
-  for (const auto& e : edges)
-    if (edge_fan_components(hexes, e[0], e[1]) != 1) r.edges.push_back(e);
   return r;
 }
 
