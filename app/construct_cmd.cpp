@@ -78,7 +78,8 @@ int cmd_construct(const std::vector<std::string>& args) {
   std::unique_ptr<construct::TemplateSet> templates;
   try {
     check_output_file(a.out);
-    format_of(a.out);
+    if (const MeshFormat f = format_of(a.out); f != MeshFormat::Medit && f != MeshFormat::Vtk)
+      throw InputError(a.out + ": construct writes .mesh or .vtk");
     boundary = QuadMesh::from_data(read_mesh(a.boundary));
     if (const std::string why = construct::construct_refusal(boundary); !why.empty())
       throw InputError(a.boundary + ": " + why);

@@ -24,8 +24,10 @@ void check_construction(const QuadMesh& b, const construct::Construction& c, con
                         ConstructRun* r) {
   const HexMeshReport rep = check_hex_mesh(b, c.hexes, c.num_vertices, 3);
   if (!rep.valid) {
-    r->error = "the construction failed its check (" + (rep.failures.empty() ? std::string() : rep.failures[0]) +
-               "); please report it";
+    const std::string first = rep.failures.empty() ? std::string() : rep.failures[0];
+    r->error = o.pillow ? "the construction failed its check (" + first + "); please report it"
+                        : "without the layer on the cells' quads the cells meet badly (" + first +
+                              "): leave out --no-pillow";
     return;
   }
   if (static_cast<long>(c.hexes.size()) > o.ball_max_hexes) {

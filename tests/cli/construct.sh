@@ -160,6 +160,24 @@ set -e
 grep -q "tpl/cube.mesh: its boundary (6 quads) is no buffer cell's surface" "$tmp/err" || fail "template: $(cat "$tmp/err")"
 [ ! -e "$tmp/x.mesh" ] || fail "a file was written on refusal"
 
+# --no-pillow: with today's templates the cells meet badly across walls
+# (refused: exit 1, nothing written); a mesh it writes must pass check
+set +e
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/np.mesh" --no-pillow --geometry place > /dev/null 2> "$tmp/err"; s=$?
+set -e
+if [ $s = 1 ]; then
+  grep -q "without the layer on the cells' quads the cells meet badly" "$tmp/err" || fail "--no-pillow: $(cat "$tmp/err")"
+  [ ! -e "$tmp/np.mesh" ] || fail "--no-pillow: a file was written"
+else
+  [ $s = 0 ] || fail "--no-pillow: exit $s"
+  "$hexcp" check "$data/cube.mesh" "$tmp/np.mesh" > /dev/null || fail "--no-pillow wrote an invalid mesh"
+fi
+set +e
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/x.obj" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 2 ] || fail "-o .obj: exit $s"
+grep -q "construct writes .mesh or .vtk" "$tmp/err" || fail "-o .obj: $(cat "$tmp/err")"
+
 # mesh: no mesh by the search (no table, a second) -> the construction
 "$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 -o "$tmp/fb" --json > "$tmp/fb.json" 2>/dev/null ||
   fail "mesh fallback exited $?"
