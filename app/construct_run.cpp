@@ -40,7 +40,9 @@ void check_construction(const QuadMesh& b, const construct::Construction& c, con
     return;
   }
   std::string why;
-  if (regina_is_ball(c.hexes, c.num_vertices, &why) == BallAnswer::Ball) r->ball = "ball (Regina)";
+  const BallAnswer a = regina_is_ball(c.hexes, c.num_vertices, &why);
+  if (a == BallAnswer::Ball) r->ball = "ball (Regina)";
+  else if (a == BallAnswer::Unknown) r->ball = "undecided (" + why + "; a ball by the construction)";
   else r->error = "the construction is not a ball (" + why + "); please report it";
 }
 

@@ -200,6 +200,9 @@ std::unique_ptr<ConstructRun> construct_fallback(const MeshRun& r, const QuadMes
   ConstructRunOptions o;
   o.family = templates.smaller_family();
   auto c = std::make_unique<ConstructRun>(run_construct(boundary, templates, o));
+  if (c->error.empty() && r.opt.max_hexes > 0 && c->stats.hexes >= r.opt.max_hexes)
+    c->error = "the construction has " + std::to_string(c->stats.hexes) + " hexahedra, not fewer than --max-hexes " +
+               std::to_string(r.opt.max_hexes) + ": not written";
   if (!c->error.empty()) {
     *error = c->error;
     return c;

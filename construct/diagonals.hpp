@@ -10,7 +10,9 @@
 // pair, and construct refuses the input as `hexcp search` does). On every
 // other quadrangulated sphere any choice works: its edges join the two
 // colours (it is bipartite), the diagonals join one colour each, each pair
-// once. So each quad takes its geometrically shorter diagonal. O(Q).
+// once. choose_diagonals() takes each quad's geometrically shorter one; the
+// construction then switches a quad's diagonal where the other gives a
+// smaller cell (construct/erickson.cpp), length breaking ties. O(Q).
 #pragma once
 
 #include <string>
@@ -24,7 +26,8 @@ namespace hexcp::construct {
 /// (1-based), or "" if no two quads share a diagonal pair.
 std::string shared_diagonal(const QuadMesh& m);
 
-/// Per quad: 0 (corners 0-2) or 1 (corners 1-3), the shorter one.
+/// Per quad: 0 (corners 0-2) or 1 (corners 1-3), the shorter one (the
+/// starting choice).
 std::vector<int> choose_diagonals(const QuadMesh& m);
 
 }  // namespace hexcp::construct

@@ -268,7 +268,10 @@ Construction erickson_construct(const QuadMesh& b, const TemplateSet& templates,
     }
   st.apex = kernel_point(b.points(), tris, &st.apex_sees_every_face);
   place_fixed(b, l, sides, diagonal, st.apex, options.inner_scale, options.family, &out.points);
-  out.hexes.reserve(static_cast<std::size_t>(b.num_quads()) * 70);
+  std::size_t total = 8 * static_cast<std::size_t>(b.num_quads());
+  for (int q = 0; q < b.num_quads(); ++q)
+    total += templates.plan(config_of(b, sides, walls.odd, q, diagonal[q], options.family), options.pillow).hexes.size();
+  out.hexes.reserve(total);
   for (int q = 0; q < b.num_quads(); ++q)
     for (int k = 0; k < 2; ++k) split_tetrahedron(l, b, sides, q, diagonal[q], k, &out.hexes);
   st.tet_hexes = static_cast<long>(out.hexes.size());

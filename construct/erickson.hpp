@@ -14,11 +14,12 @@
 //     type's template, pillowed (construct/templates.hpp); the T-join or its
 //     complement and each quad's diagonal are chosen for the smaller cells.
 // The cells' meshes agree on the walls (each wall's quads depend only on
-// its edge), the tetrahedra's on the inner surface, so the union is a mesh
-// of the ball: a ball (the cone) with balls (the cells) glued one by one
-// along disks of its boundary. H = 8n + sum over the cells of the
-// template's hexahedra plus the cell's quads (pillowing): with templates
-// of T1 and T3 hexahedra for one and three odd walls, H <= (8 + T3 + 22) n.
+// its edge), the tetrahedra's on the inner surface; the cells fill the
+// thickened sphere between the two surfaces, the cone the ball inside, so
+// the union is a mesh of the ball (docs/construct.md has the argument).
+// H = 8n + sum over the cells of the template's hexahedra plus the cell's
+// quads (pillowing): at most (8 + (a1 + a3) / 2) n, a1 and a3 the smallest
+// pillowed cells for one and for three odd walls.
 // Linear time and memory; the boundary's vertices keep labels 0..nb-1.
 //
 // Coordinates: the apex where it sees every triangle if the input allows

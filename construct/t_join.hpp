@@ -5,8 +5,9 @@
 // the number of quads is even (a connected graph has a T-join iff |T| is
 // even).
 //
-// Cells with one odd wall are smaller than those with three, so J is built
-// from a matching: a greedy maximal matching (each quad, in breadth-first
+// J is built from a matching, so that most quads have one odd wall (its
+// complement, also a T-join, gives them three: erickson.cpp takes the
+// smaller of the two constructions): a greedy maximal matching (each quad, in breadth-first
 // order, matched to its unmatched neighbour with the fewest unmatched
 // neighbours), then the unmatched quads joined in pairs by shortest dual
 // paths (each path's edges toggled in J: the ends change parity, the inner

@@ -63,7 +63,7 @@ Mapping best_mapping(const CellTemplate& t, const CellSurface& s) {
           r += dist2(square_symmetry(g, t.mesh.points[v]), s.cube[m.image[v]]);
         if (r < m.residual) m.residual = r, m.symmetry = g;
       }
-      if (m.residual < best.residual) best = std::move(m);
+      if (best.image.empty() || m.residual < best.residual) best = std::move(m);  // the first, then better
     }
   return best;
 }
@@ -169,6 +169,7 @@ const CellPlan& TemplateSet::plan(const CellConfig& config, bool pillow) const {
   if (!t) throw std::runtime_error("no template for " + type.name() + " (" + type.describe() + ")");
   const CellSurface s = cell_surface(config);
   const Mapping m = best_mapping(*t, s);
+  if (m.image.empty()) throw std::logic_error(t->source + ": no isomorphism onto " + type.name() + "'s surface");
   auto p = std::make_unique<CellPlan>();
   p->from = t;
   p->keeps_roles = m.residual < 1e-9;

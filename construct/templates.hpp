@@ -66,8 +66,9 @@ class TemplateSet {
   /// hexahedra per cell (a cell of each type counted once); Erickson if
   /// neither is complete.
   CellFamily smaller_family() const;
-  /// The plan of `config` (built on first use); throws std::runtime_error
-  /// if its type has no template.
+  /// The plan of `config` (built on first use, cached: not thread-safe;
+  /// add() drops the cache, and with it every reference returned); throws
+  /// std::runtime_error if its type has no template.
   const CellPlan& plan(const CellConfig& config, bool pillow = true) const;
   const std::vector<CellTemplate>& all() const { return templates_; }
 

@@ -113,6 +113,32 @@ bool vertex_pinched(std::span<const Hex> hexes, int v, int nb) {
   return l.components != 1 || l.euler != (v < nb ? 1 : 2);
 }
 
+namespace {
+
+/// The pinched edges (v, w), w > v, of the hexahedra at v: each edge's fan
+/// from the hexahedra at that edge only (bucketed by w), so a vertex in
+/// many hexahedra (the construction's apex) costs O(d log d), not O(d^2).
+void find_pinched_edges(const std::vector<Hex>& local, int v, PinchReport* r) {
+  std::vector<std::pair<int, int>> ends;  // (w, index in local)
+  for (int k = 0; k < static_cast<int>(local.size()); ++k)
+    for (auto [i, j] : cube::edges)
+      if (local[k][i] == v || local[k][j] == v) {
+        const int w = local[k][i] == v ? local[k][j] : local[k][i];
+        if (w > v) ends.push_back({w, k});
+      }
+  std::sort(ends.begin(), ends.end());
+  std::vector<Hex> fan;
+  for (std::size_t a = 0; a < ends.size();) {
+    std::size_t b = a;
+    fan.clear();
+    for (; b < ends.size() && ends[b].first == ends[a].first; ++b) fan.push_back(local[ends[b].second]);
+    if (edge_fan_components(fan, v, ends[a].first) != 1) r->edges.push_back({v, ends[a].first});
+    a = b;
+  }
+}
+
+}  // namespace
+
 PinchReport find_pinches(std::span<const Hex> hexes, int nb) {
   // The hexahedra at each vertex (offsets + one flat array): each vertex's
   // link and each edge's fan from its own hexahedra, O(H) in all but for
@@ -135,17 +161,7 @@ PinchReport find_pinches(std::span<const Hex> hexes, int nb) {
     local.clear();
     for (int k = start[v]; k < start[v + 1]; ++k) local.push_back(hexes[at[k]]);
     if (vertex_pinched(local, v, nb)) r.vertices.push_back(v);
-    std::vector<int> ends;  // the edges (v, w), w > v
-    for (const Hex& h : local)
-      for (auto [i, j] : cube::edges)
-        if (h[i] == v || h[j] == v) {
-          const int w = h[i] == v ? h[j] : h[i];
-          if (w > v) ends.push_back(w);
-        }
-    std::sort(ends.begin(), ends.end());
-    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-    for (int w : ends)
-      if (edge_fan_components(local, v, w) != 1) r.edges.push_back({v, w});
+    find_pinched_edges(local, v, &r);
   }
   return r;
 }

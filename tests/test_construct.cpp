@@ -116,7 +116,8 @@ QuadMesh random_sphere(unsigned seed, int growths) {
       for (int tries = 0; tries < 100 && done < 2; ++tries) done += grow_p1(quads, nv, rng);
     }
   }
-  if (quads.size() % 2) grow_p3(quads, nv, rng), quads.pop_back(), quads.pop_back(), quads.pop_back();
+  for (int tries = 0; tries < 1000 && quads.size() % 2; ++tries) grow_p1(quads, nv, rng);  // even
+  REQUIRE(quads.size() % 2 == 0);
   return QuadMesh::from_data(as_data(quads, nv));
 }
 

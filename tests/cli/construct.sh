@@ -188,4 +188,12 @@ set +e
 "$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 --no-construct -q > /dev/null 2>&1; s=$?
 set -e
 [ $s = 1 ] || fail "--no-construct: exit $s"
+# a construction not within --max-hexes is not a mesh the user asked for
+set +e
+"$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 -H 100 -o "$tmp/fbh" --json > "$tmp/fbh.json" 2> "$tmp/err"; s=$?
+set -e
+[ $s = 1 ] || fail "fallback beyond -H: exit $s"
+grep -q "not fewer than --max-hexes 100: not written" "$tmp/err" || fail "fallback beyond -H: $(cat "$tmp/err")"
+[ "$(json "$tmp/fbh.json" '["found"]')" = False ] || fail "fallback beyond -H: found"
+[ ! -e "$tmp/fbh/mesh.mesh" ] || fail "fallback beyond -H: written"
 echo "construct.sh: ok"
