@@ -60,7 +60,7 @@ bool pair_nearby(const Dual& d, int u, std::vector<char>& need, std::vector<char
 
 }  // namespace
 
-OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides) {
+OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides, const TJoinOptions& options) {
   const int nq = m.num_quads();
   if (nq % 2 != 0) throw std::invalid_argument("an odd number of quads has no T-join");
   const Dual d{sides};
@@ -76,7 +76,7 @@ OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides) {
     return n;
   };
   for (int q : order) {
-    if (!need[q]) continue;
+    if (!need[q] || !options.match) continue;
     int best = -1, best_free = 5;
     for (int i = 0; i < 4; ++i) {
       const int r = d.other(q, i);
@@ -89,7 +89,7 @@ OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides) {
   }
   std::vector<int> from(nq, -2), seen;
   for (int q : order)
-    if (need[q]) pair_nearby(d, q, need, w.odd, 4096, from, seen);
+    if (need[q] && options.pair_search > 0) pair_nearby(d, q, need, w.odd, options.pair_search, from, seen);
   for (auto it = order.rbegin(); it != order.rend(); ++it)  // the rest over the tree
     if (need[*it] && parent_side[*it] >= 0) {
       w.odd[sides.edge[4 * *it + parent_side[*it]]] ^= 1;

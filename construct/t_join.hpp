@@ -28,8 +28,15 @@ struct OddWalls {
   long three_odd = 0;      ///< quads with three edges in J
 };
 
+/// How J is built (the defaults are the construction's; the tests switch
+/// steps off to reach the others).
+struct TJoinOptions {
+  bool match = true;        ///< the greedy matching first
+  int pair_search = 4096;   ///< quads a pairing search may visit (0: straight to the tree)
+};
+
 /// J for a connected surface with an even number of quads; throws
 /// std::invalid_argument otherwise.
-OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides);
+OddWalls odd_walls(const QuadMesh& m, const QuadSides& sides, const TJoinOptions& options = {});
 
 }  // namespace hexcp::construct

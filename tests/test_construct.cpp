@@ -200,11 +200,13 @@ TEST_CASE("diagonals: the triangulation is a simplicial sphere (each edge and tr
   }
 }
 
-TEST_CASE("T-join: every quad has an odd number of odd walls") {
-  for (unsigned seed = 1; seed <= 30; ++seed) {
+TEST_CASE("T-join: every quad has an odd number of odd walls, by each of its three steps") {
+  for (unsigned seed = 1; seed <= 30; ++seed)
+    for (const TJoinOptions o : {TJoinOptions{}, TJoinOptions{false, 4096}, TJoinOptions{false, 0}, TJoinOptions{false, 3}}) {
     const QuadMesh b = seed == 1 ? bundled("block_2x2x2") : random_sphere(seed, 8);
     const QuadSides sides(b);
-    const OddWalls w = odd_walls(b, sides);
+    const OddWalls w = odd_walls(b, sides, o);
+    if (!o.match) CHECK(w.matched_quads == 0);
     long three = 0;
     for (int q = 0; q < b.num_quads(); ++q) {
       int k = 0;
@@ -213,7 +215,7 @@ TEST_CASE("T-join: every quad has an odd number of odd walls") {
       three += k == 3;
     }
     CHECK(three == w.three_odd);
-  }
+    }
 }
 
 TEST_CASE("pillowing: the cube in 7 hexahedra, the 2x1x1 block in 12, both valid") {
