@@ -56,7 +56,7 @@ def table(a, w):
 def mesh(a, w):
     for b in a.boundaries:
         for weights in a.weights or [""]:
-            cmd = [a.hexcp, "mesh", b, "--json", "--quiet", "--time-limit", str(a.time_limit)]
+            cmd = [a.hexcp, "mesh", b, "--json", "--quiet", "--no-construct", "--time-limit", str(a.time_limit)]
             if a.table:
                 cmd += ["--table", a.table]
             if weights:

@@ -47,7 +47,7 @@ def run(a, n, d):
     write_medit(path, [f"the {n}-gonal trapezohedron ({2 * n} kites), written by bench/trapezohedra.py"], pts, quads)
     out_dir = os.path.join(d, f"mesh_{n}")
     cmd = [a.hexcp, "mesh", path, "--table", a.table, "--time-limit", str(a.time_limit), "-o", out_dir,
-           "--overwrite", "--json", "--quiet"] + (["--weights", a.weights] if a.weights else [])
+           "--overwrite", "--json", "--quiet", "--no-construct"] + (["--weights", a.weights] if a.weights else [])
     p = subprocess.run(cmd, capture_output=True, text=True)
     lines = p.stdout.strip().splitlines()
     if p.returncode not in (0, 1) or not lines:  # 1: no mesh found, still with its JSON
