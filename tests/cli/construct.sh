@@ -5,14 +5,8 @@
 # refusal; odd surfaces, tori and bad templates exit 2 naming the cause;
 # mesh falls back to the construction when its search finds nothing.
 #   bash construct.sh HEXCP SOURCE_DIR
-set -euo pipefail
-hexcp="$1"
-src="$2"
-data="$src/examples/data"
-fail() { echo "FAIL (construct.sh): $*" >&2; exit 1; }
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-json() { tail -n 1 "$1" | python3 -c "import json,sys; print(json.load(sys.stdin)$2)"; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib/common.sh" "$@"
+export PYTHONPATH="$(dirname "${BASH_SOURCE[0]}")/lib"  # medit_surface.py
 
 # the cells: 8 types, two families, each a sphere with its counts
 "$hexcp" buffer-cells -o "$tmp/cells" > "$tmp/cells.txt"
@@ -37,23 +31,17 @@ done
 for b in cube spindle pyramid block_2x1x1 block_2x2x2; do
   "$hexcp" construct "$data/$b.mesh" -o "$tmp/$b.mesh" --geometry place --ball-max-hexes 0 --json > "$tmp/$b.json" 2>/dev/null ||
     fail "construct $b exited $?"
-  [ "$(json "$tmp/$b.json" '["valid"]')" = True ] || fail "construct $b: not valid"
+  [ "$(json_get "$tmp/$b.json" valid)" = True ] || fail "construct $b: not valid"
   topology=; [ $b = cube ] && topology=--topology  # Regina takes a minute on the pyramid's 1136
   "$hexcp" check "$data/$b.mesh" "$tmp/$b.mesh" $topology > "$tmp/$b.check" || fail "check $b: $(cat "$tmp/$b.check")"
-  n=$(json "$tmp/$b.json" '["quads"]'); h=$(json "$tmp/$b.json" '["hexes"]'); t=$(json "$tmp/$b.json" '["tet_hexes"]')
+  n=$(json_get "$tmp/$b.json" quads); h=$(json_get "$tmp/$b.json" hexes); t=$(json_get "$tmp/$b.json" tet_hexes)
   [ "$t" = $((8 * n)) ] || fail "$b: $t hexahedra in the cone, not 8n = $((8 * n))"
   grep -q "valid: $h hexahedra" "$tmp/$b.check" || fail "$b: check counts other than $h hexahedra"
 done
 # the boundary's vertices come first, in its order, with its coordinates
 python3 - "$data/pyramid.mesh" "$tmp/pyramid.mesh" <<'PY'
-import sys
-def vertices(path):
-    toks = []
-    for line in open(path):
-        toks += line.split("#", 1)[0].split()
-    i = [t.lower() for t in toks].index("vertices"); n = int(toks[i + 1])
-    return [tuple(float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]) for k in range(n)]
-b, m = vertices(sys.argv[1]), vertices(sys.argv[2])
+import sys, medit_surface
+b, m = medit_surface.read(sys.argv[1])[0], medit_surface.read(sys.argv[2])[0]
 assert m[:len(b)] == b, "the boundary's vertices moved"
 PY
 # the ball test and untangling on the cube (444 hexahedra)
@@ -71,15 +59,9 @@ grep -q "not a sphere but of genus 1" "$tmp/err" || fail "torus: $(cat "$tmp/err
 # an odd sphere: block_2x1x1 (10 quads) grown by P1 at a vertex of degree 4:
 # (c a p x), (c x r b) -> (v a p x), (v x r b) and the new quad (c a v b)
 python3 - "$data/block_2x1x1.mesh" "$tmp/odd.mesh" <<'PY'
-import sys
-toks = []
-for line in open(sys.argv[1]):
-    toks += line.split("#", 1)[0].split()
-low = [t.lower() for t in toks]
-i = low.index("vertices"); n = int(toks[i + 1])
-pts = [[float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]] for k in range(n)]
-i = low.index("quadrilaterals"); m = int(toks[i + 1])
-quads = [[int(x) - 1 for x in toks[i + 2 + 5 * k:i + 6 + 5 * k]] for k in range(m)]
+import sys, medit_surface
+pts, quads = medit_surface.read(sys.argv[1])
+n = len(pts)
 deg = [sum(v in q for q in quads) for v in range(n)]
 c = next(v for v in range(n) if deg[v] == 4)
 q1 = next(j for j, q in enumerate(quads) if c in q)
@@ -91,14 +73,7 @@ pts.append([(pts[c][d] + pts[x][d]) / 2 for d in range(3)])
 for j in (q1, q2):
     quads[j] = [v if w == c else w for w in quads[j]]
 quads.append([c, a, v, b])
-with open(sys.argv[2], "w") as f:
-    f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts))
-    for p in pts:
-        f.write("%r %r %r 0\n" % tuple(p))
-    f.write("Quadrilaterals\n%d\n" % len(quads))
-    for q in quads:
-        f.write("%d %d %d %d 0\n" % tuple(w + 1 for w in q))
-    f.write("End\n")
+medit_surface.write(sys.argv[2], pts, quads)
 PY
 set +e
 "$hexcp" construct "$tmp/odd.mesh" -o "$tmp/odd-out.mesh" 2> "$tmp/err"; s=$?
@@ -109,15 +84,9 @@ grep -q "no mesh exists: an odd number of quads" "$tmp/err" || fail "odd: $(cat 
 # two quads with one diagonal: the cube with two opposite faces (a b c d)
 # each cut into (a b c x), (a x c d) around a new vertex x of degree 2
 python3 - "$data/cube.mesh" "$tmp/diag.mesh" <<'PY'
-import sys
-toks = []
-for line in open(sys.argv[1]):
-    toks += line.split("#", 1)[0].split()
-low = [t.lower() for t in toks]
-i = low.index("vertices"); n = int(toks[i + 1])
-pts = [[float(x) for x in toks[i + 2 + 4 * k:i + 5 + 4 * k]] for k in range(n)]
-i = low.index("quadrilaterals"); m = int(toks[i + 1])
-quads = [[int(x) - 1 for x in toks[i + 2 + 5 * k:i + 6 + 5 * k]] for k in range(m)]
+import sys, medit_surface
+pts, quads = medit_surface.read(sys.argv[1])
+n = len(pts)
 used = set()
 for j in range(len(quads)):
     a, b, c, d = quads[j]
@@ -128,14 +97,7 @@ for j in range(len(quads)):
     pts.append([sum(pts[v][k] for v in (a, c)) / 2 for k in range(3)])
     quads[j] = [a, b, c, x]
     quads.append([a, x, c, d])
-with open(sys.argv[2], "w") as f:
-    f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts))
-    for p in pts:
-        f.write("%r %r %r 0\n" % tuple(p))
-    f.write("Quadrilaterals\n%d\n" % len(quads))
-    for q in quads:
-        f.write("%d %d %d %d 0\n" % tuple(w + 1 for w in q))
-    f.write("End\n")
+medit_surface.write(sys.argv[2], pts, quads)
 PY
 for cmd in construct mesh; do
   out="$tmp/diag-out"; [ $cmd = construct ] && out="$tmp/diag-out.mesh"
@@ -181,8 +143,8 @@ grep -q "construct writes .mesh or .vtk" "$tmp/err" || fail "-o .obj: $(cat "$tm
 # mesh: no mesh by the search (no table, a second) -> the construction
 "$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 -o "$tmp/fb" --json > "$tmp/fb.json" 2>/dev/null ||
   fail "mesh fallback exited $?"
-[ "$(json "$tmp/fb.json" '["constructed"]')" = True ] || fail "mesh did not construct"
-[ "$(json "$tmp/fb.json" '["found"]')" = True ] || fail "mesh: found false"
+[ "$(json_get "$tmp/fb.json" constructed)" = True ] || fail "mesh did not construct"
+[ "$(json_get "$tmp/fb.json" found)" = True ] || fail "mesh: found false"
 "$hexcp" check "$data/pyramid.mesh" "$tmp/fb/mesh.mesh" > /dev/null || fail "the fallback's mesh fails check"
 set +e
 "$hexcp" mesh "$data/pyramid.mesh" --max-flips 1 --construct-after 1 --no-construct -q > /dev/null 2>&1; s=$?
@@ -194,6 +156,6 @@ set +e
 set -e
 [ $s = 1 ] || fail "fallback beyond -H: exit $s"
 grep -q "not fewer than --max-hexes 100: not written" "$tmp/err" || fail "fallback beyond -H: $(cat "$tmp/err")"
-[ "$(json "$tmp/fbh.json" '["found"]')" = False ] || fail "fallback beyond -H: found"
+[ "$(json_get "$tmp/fbh.json" found)" = False ] || fail "fallback beyond -H: found"
 [ ! -e "$tmp/fbh/mesh.mesh" ] || fail "fallback beyond -H: written"
 echo "construct.sh: ok"
