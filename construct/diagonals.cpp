@@ -1,19 +1,9 @@
 // hexcp — construct: the diagonals.
 #include "construct/diagonals.hpp"
 
-#include <algorithm>
+#include "mesh/vec3.hpp"
 
 namespace hexcp::construct {
-
-namespace {
-
-double dist2(const Vec3& a, const Vec3& b) {
-  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z);
-}
-
-}  // namespace
-
-std::string shared_diagonal(const QuadMesh& m) { return repeated_diagonal(m); }
 
 std::vector<int> choose_diagonals(const QuadMesh& m) {
   std::vector<int> d(m.num_quads());

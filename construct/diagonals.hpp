@@ -6,8 +6,9 @@
 // diagonals joining the same pair of vertices). Its clauses come only from
 // two quads that have a diagonal pair in common, and such a boundary has
 // no hexahedral mesh at all (the two hexahedra on those quads would meet
-// in two opposite vertices of a face of each: shared_diagonal() names the
-// pair, and construct refuses the input as `hexcp search` does). On every
+// in two opposite vertices of a face of each: repeated_diagonal() of
+// mesh/quad_mesh.hpp names the pair, and construct refuses the input as
+// `hexcp search` does). On every
 // other quadrangulated sphere any choice works: its edges join the two
 // colours (it is bipartite), the diagonals join one colour each, each pair
 // once. choose_diagonals() takes each quad's geometrically shorter one; the
@@ -15,16 +16,11 @@
 // smaller cell (construct/erickson.cpp), length breaking ties. O(Q).
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "mesh/quad_mesh.hpp"
 
 namespace hexcp::construct {
-
-/// "the diagonal (a, c) of quad q is the diagonal of another quad: ..."
-/// (1-based), or "" if no two quads share a diagonal pair.
-std::string shared_diagonal(const QuadMesh& m);
 
 /// Per quad: 0 (corners 0-2) or 1 (corners 1-3), the shorter one (the
 /// starting choice).

@@ -9,16 +9,11 @@
 #include "construct/quad_sides.hpp"
 #include "construct/t_join.hpp"
 #include "mesh/error.hpp"
+#include "mesh/vec3.hpp"
 
 namespace hexcp::construct {
 
 namespace {
-
-Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
 /// The global labels of every role of the construction's fixed vertices.
 struct Labels {
@@ -116,7 +111,7 @@ std::string construct_refusal(const QuadMesh& b) {
            " (Euler characteristic " + std::to_string(c.euler) +
            "): the construction meshes spheres (the general case needs Erickson's homology conditions)";
   if (b.num_quads() % 2 != 0) return "no mesh exists: an odd number of quads";
-  if (const std::string d = shared_diagonal(b); !d.empty()) return "no mesh exists: " + d;
+  if (const std::string d = repeated_diagonal(b); !d.empty()) return "no mesh exists: " + d;
   return "";
 }
 

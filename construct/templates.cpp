@@ -15,6 +15,7 @@
 #include "mesh/quad_mesh.hpp"
 #include "symmetry/automorphisms.hpp"
 #include "symmetry/quad_graph.hpp"
+#include "mesh/vec3.hpp"
 
 namespace hexcp::construct {
 
@@ -28,10 +29,6 @@ Vec3 square_symmetry(int g, Vec3 p) {
   if (g & 4) y = -y;
   for (int r = 0; r < (g & 3); ++r) std::swap(x, y), x = -x;
   return {x + 0.5, y + 0.5, p.z};
-}
-
-double dist2(const Vec3& a, const Vec3& b) {
-  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z);
 }
 
 struct Mapping {

@@ -12,6 +12,7 @@
 
 #include "mesh/error.hpp"
 #include "mesh/graph.hpp"
+#include "mesh/vec3.hpp"
 
 namespace hexcp {
 
@@ -35,12 +36,6 @@ int line_of(const std::vector<int>& lines, int i) {
   return i >= 0 && i < static_cast<int>(lines.size()) ? lines[i] : 0;
 }
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
 }  // namespace
 
@@ -61,7 +56,7 @@ double winding_number(const std::vector<Vec3>& p, const std::vector<Quad>& quads
   for (int q : which) {
     const Quad& f = quads[q];
     for (int t = 1; t <= 2; ++t) {
-      Vec3 a = sub(p[f[0]], x), b = sub(p[f[t]], x), c = sub(p[f[t + 1]], x);
+      Vec3 a = p[f[0]] - x, b = p[f[t]] - x, c = p[f[t + 1]] - x;
       double la = norm(a), lb = norm(b), lc = norm(c);
       double num = dot(a, cross(b, c));
       double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
