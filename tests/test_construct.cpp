@@ -178,7 +178,7 @@ TEST_CASE("cell types: four per family, the thesis's counts, every configuration
 TEST_CASE("diagonals: the triangulation is a simplicial sphere (each edge and triangle once)") {
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const QuadMesh b = seed <= 2 ? bundled(seed == 1 ? "pyramid" : "spindle") : random_sphere(seed, 6);
-    if (!shared_diagonal(b).empty()) continue;  // no mesh exists
+    if (!repeated_diagonal(b).empty()) continue;  // no mesh exists
     const std::vector<int> d = choose_diagonals(b);
     std::set<std::pair<int, int>> edges;
     for (const auto& e : b.edges()) edges.insert({e[0], e[1]});
