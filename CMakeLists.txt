@@ -183,7 +183,7 @@ endif()
 # simplify/: cavity remeshing (thesis 4.2), an application of the search.
 hexcp_folder_sources(HEXCP_SIMPLIFY_SOURCES simplify)
 add_library(hexcp_simplify STATIC ${HEXCP_SIMPLIFY_SOURCES})
-target_link_libraries(hexcp_simplify PUBLIC hexcp_search)
+target_link_libraries(hexcp_simplify PUBLIC hexcp_search hexcp_shelling hexcp_geometry)
 hexcp_precompile(hexcp_simplify)
 
 # construct/: Erickson's construction (thesis 5.3), buffer cells meshed by

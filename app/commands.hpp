@@ -23,6 +23,8 @@ int cmd_mesh(const std::vector<std::string>& args);
 int cmd_buffer_cells(const std::vector<std::string>& args);
 int cmd_construct(const std::vector<std::string>& args);
 
+// Cavity remeshing (simplify/): app/simplify_cmd.cpp.
+int cmd_simplify(const std::vector<std::string>& args);
 /// Exit status for bad input or usage.
 constexpr int exit_usage = 2;
 

@@ -27,6 +27,8 @@ const char* usage =
     "  shell BOUNDARY -H H [-V V]  every shellable mesh (by quad flips), each class up to symmetry once\n"
     "  table build|info            the table of boundaries shellable with at most n hexahedra\n"
     "  mesh BOUNDARY [--table T]   find one mesh by quad flips and the table (thesis 5.2)\n"
+    "  simplify BOUNDARY MESH -o OUT\n"
+    "                              a smaller mesh with the same boundary, by remeshing cavities (4.2)\n"
     "  buffer-cells -o DIR         the buffer cells of Erickson's construction, as surfaces\n"
     "  construct BOUNDARY -o OUT   a mesh of any even sphere at once, by Erickson's construction (5.3)\n"
     "\n"
@@ -47,6 +49,7 @@ int run_command(const std::string& cmd, const std::vector<std::string>& args) {
     if (cmd == "shell") return hexcp::app::cmd_shell(args);
     if (cmd == "table") return hexcp::app::cmd_table(args);
     if (cmd == "mesh") return hexcp::app::cmd_mesh(args);
+    if (cmd == "simplify") return hexcp::app::cmd_simplify(args);
     if (cmd == "buffer-cells") return hexcp::app::cmd_buffer_cells(args);
     if (cmd == "construct") return hexcp::app::cmd_construct(args);
   } catch (const std::exception& e) {

@@ -122,9 +122,9 @@ bool parse_mesh(const std::vector<std::string>& args, MeshRun* r, int* status) {
       "regions expanded without a mesh before the search starts again with the --fallback scores")(
       "simplify", po::value<std::string>()->default_value("0"),
       "then remesh cavities of the best mesh with fewer hexahedra for S seconds (thesis 4.2; 0: no)")(
-      "cavity-size", po::value<std::string>()->default_value("10"),
-      "with --simplify: hexahedra per cavity at most (2..30)")(
-      "cavity-time", po::value<std::string>()->default_value("2"),
+      "cavity-size", po::value<std::string>()->default_value("14"),
+      "with --simplify: hexahedra per cavity at most (2..30; hexcp simplify has every option)")(
+      "cavity-time", po::value<std::string>()->default_value("0.5"),
       "with --simplify: seconds of exhaustive search per cavity at most (above 0)")(
       "construct-after", po::value<std::string>()->default_value("30"),
       "with --time-limit 0: if the search has found no mesh in S seconds, stop it and construct one "
@@ -161,16 +161,15 @@ SimplifyStats simplify_best(const MeshRun& r, const QuadMesh& boundary, const sh
   o.interrupt = InterruptGuard::flag();
   o.progress_every_s = r.quiet ? 0 : 5;
   const auto start = std::chrono::steady_clock::now();
-  int nv = best.num_vertices;
   SimplifyStats s;
-  auto better = [&](const std::vector<Hex>& hexes, int num_vertices) {
+  auto better = [&](const SimplifyMesh& b, const SimplifyStep&) {
     shell::MeshFound m;
-    m.hexes = hexes;
-    m.num_vertices = num_vertices;
+    m.hexes = b.hexes;
+    m.num_vertices = b.num_vertices;
     m.time_s = t0 + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     on_found(m);
   };
-  simplify_mesh(boundary, best.hexes, &nv, o, &s, better, [&](const SimplifyStats& p) {
+  simplify_mesh(boundary, SimplifyMesh{best.hexes, best.num_vertices, {}}, o, &s, better, [&](const SimplifyStats& p) {
     std::cerr << "  " << std::fixed << std::setprecision(0) << t0 + p.time_s << " s: simplifying, "
               << plural(p.hexes_after, "hexahedron", "hexahedra") << ", " << p.replaced << " of " << p.spheres
               << " cavities remeshed\n";

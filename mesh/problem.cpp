@@ -76,11 +76,21 @@ void Problem::set_universe(bool tight_labels) {
 }
 
 void Problem::relate_outside(const OutsidePairs& pairs) {
+  // Before any outside pair is set: the boundary's own relations.
+  const std::vector<bits::Word> edge = bedge_, diag = bdiag_;
+  auto own = [&](const std::vector<bits::Word>& rows, int u, int w) {
+    return bits::test(rows.data() + static_cast<std::size_t>(u) * w_, w);
+  };
   for (const auto& [u, w, kind] : pairs) {
     if (u < 0 || w < 0 || u >= nb_ || w >= nb_ || u == w || kind < 0 || kind > 2)
       throw std::invalid_argument("relate_outside: not a pair of boundary labels and a kind 0..2");
-    if (kind != 1) bits::set_pair(bedge_.data(), w_, u, w);
-    if (kind != 0) bits::set_pair(bdiag_.data(), w_, u, w);
+    const bool is_edge = own(edge, u, w), is_diagonal = own(diag, u, w);
+    if ((is_edge && kind != 0) || (is_diagonal && kind != 1))
+      throw std::invalid_argument("relate_outside: the pair (" + std::to_string(u + 1) + ", " +
+                                  std::to_string(w + 1) + ") is another kind on the boundary");
+    if (is_edge || is_diagonal) continue;  // the boundary's own: shared across it
+    bits::set_pair(bedge_.data(), w_, u, w);
+    bits::set_pair(bdiag_.data(), w_, u, w);
   }
 }
 

@@ -34,15 +34,18 @@ class Problem {
   Problem(QuadMesh boundary, Limits limits, bool tight_labels = true);
 
   /// Pairs of boundary labels that hexahedra outside the boundary relate
-  /// (the rest of a mesh around a cavity: simplify/cavity_simplify.hpp), as
-  /// (u, w, kind) with kind 0 an edge, 1 a quad diagonal, 2 an interior
-  /// diagonal.
+  /// (the rest of a mesh around a cavity: simplify/cavity.hpp), as (u, w,
+  /// kind) with kind 0 an edge, 1 a quad diagonal, 2 an interior diagonal.
   using OutsidePairs = std::vector<std::array<int, 3>>;
-  /// The boundary with the context of a cavity: the outside pairs are set in
-  /// the rows below like the boundary's own (an interior diagonal in both),
-  /// so the model's rules keep new hexahedra compatible with them (thesis
-  /// 4.2.2). Throws std::invalid_argument for a pair that is not two
-  /// distinct boundary labels with a kind 0..2.
+  /// The boundary with the context of a cavity (thesis 4.2.2, Figure 29):
+  /// an outside pair that is not one of the boundary's own edges or quad
+  /// diagonals is set in both rows below (as an interior diagonal is), so
+  /// that no new hexahedron relates it at all. That is exactly what the rest
+  /// of the mesh asks: a pair related inside and outside the cavity would be
+  /// an edge or a face the two sides share, hence on the cavity's surface.
+  /// Throws std::invalid_argument for a pair that is not two distinct
+  /// boundary labels with a kind 0..2, or that contradicts the boundary (a
+  /// boundary edge called a diagonal, or the reverse).
   Problem(QuadMesh boundary, Limits limits, const OutsidePairs& outside);
 
   const QuadMesh& boundary() const { return boundary_; }

@@ -127,6 +127,7 @@ class BestFirst {
     expanded_.clear();
     seen_.clear();
     ShellState root(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
+    root.add_context(opt_.context);
     keep(root, -1, 0);
   }
 
@@ -228,6 +229,7 @@ class BestFirst {
     path_.clear();
     for (std::int32_t x = id; nodes_[x].parent >= 0; x = nodes_[x].parent) path_.push_back(nodes_[x].flip);
     ShellState state(boundary_.quads(), boundary_.num_vertices(), capacity(), false);
+    state.add_context(opt_.context);
     for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
       find_flips(state.graph(), state.next_label(), flips_);
       state.push(flips_[*it]);

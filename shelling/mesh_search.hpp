@@ -30,6 +30,7 @@
 // about 70 bytes per region kept, and 16 more per further score, at most `max_nodes` regions.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -76,6 +77,10 @@ struct MeshSearchOptions {
   double give_up_s = 0;
   const std::atomic<bool>* interrupt = nullptr;
   double progress_every_s = 0;
+  /// Pairs of boundary labels (u, w, kind) that no hexahedron may relate
+  /// unless they are the boundary's own (a cavity's context:
+  /// ShellState::add_context).
+  std::vector<std::array<int, 3>> context;
 };
 
 struct MeshFound {

@@ -25,6 +25,16 @@ ShellState::ShellState(const std::vector<Quad>& boundary, int nb, int capacity, 
   graph_built_.assign(1, 0);
 }
 
+void ShellState::add_context(const std::vector<std::array<int, 3>>& pairs) {
+  if (!hexes_.empty()) throw std::logic_error("ShellState::add_context after a flip");
+  for (const auto& [u, w, kind] : pairs) {
+    if (u < 0 || w < 0 || u >= nb_ || w >= nb_ || u == w)
+      throw std::invalid_argument("ShellState::add_context: not a pair of boundary labels");
+    if (rel_.has(PairRelationsView::E, u, w) || rel_.has(PairRelationsView::DQ, u, w)) continue;
+    rel_.add_pair(PairRelationsView::DH, u, w);
+  }
+}
+
 ShellState::ShellState(const std::vector<Quad>& boundary, int nb, int capacity,
                        const std::vector<Hex>& hexes)
     : ShellState(boundary, nb, capacity) {

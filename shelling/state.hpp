@@ -14,6 +14,7 @@
 // bounds them: 2 * n * ceil(n/64) words of relations).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <unordered_map>
@@ -39,6 +40,14 @@ class ShellState {
   /// order.
   ShellState(const std::vector<Quad>& boundary, int nb, int capacity,
              const std::vector<Hex>& hexes);
+
+  /// Before the first push: pairs of boundary labels (u, w, kind) that
+  /// hexahedra outside the boundary relate (a cavity's context,
+  /// simplify/cavity.hpp): each that is not one of the boundary's own edges
+  /// or quad diagonals is made an interior diagonal, which no flip may then
+  /// relate (compatible() refuses it), as Problem's context constructor does
+  /// for the exhaustive model.
+  void add_context(const std::vector<std::array<int, 3>>& pairs);
 
   const std::vector<Quad>& surface() const { return surfaces_[depth()]; }
   /// The half-edge graph of surface(), built once per node; the

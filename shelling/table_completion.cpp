@@ -1,6 +1,8 @@
 // hexcp — shelling: finishing a region from the table.
 #include "shelling/table_completion.hpp"
 
+#include "mesh/pillow.hpp"
+
 namespace hexcp::shell {
 
 namespace {
@@ -80,27 +82,24 @@ bool without_buffer(ShellState& state, const ShellTable& table, std::int64_t ent
   return false;
 }
 
-/// The buffer layer around the region and the stored shelling inside.
+/// The buffer layer around the region and the stored shelling inside: the
+/// stored shelling put onto the region's surface, then pillowed
+/// (mesh/pillow.hpp), so that it meets the hexahedra around the region only
+/// through the layer.
 Completion with_buffer(ShellState& state, const std::vector<Hex>& stored, int table_vertices,
                        const std::vector<int>& canon) {
   const sym::QuadGraph& g = state.graph();
   const int nv = g.num_vertices(), first = state.next_label();
+  std::vector<int> onto(nv);
+  for (int v = 0; v < nv; ++v) onto[canon[v]] = g.label(v);
+  const std::vector<Hex> inside = stored_onto(stored, nv, onto, first, state.surface());
+  const Pillowed p = pillow_boundary(state.surface(), inside, first + table_vertices - nv);
   Completion c;
   c.hexes = state.hexes();
-  std::vector<Quad> inner;
-  for (const Quad& q : state.surface()) {
-    Quad in;
-    for (int i = 0; i < 4; ++i) in[i] = first + g.local(q[i]);  // vertex v's copy
-    c.hexes.push_back({in[0], in[1], in[2], in[3], q[0], q[1], q[2], q[3]});
-    inner.push_back(in);
-  }
-  c.buffer_hexes = static_cast<int>(inner.size());
-  std::vector<int> onto_copy(nv);
-  for (int v = 0; v < nv; ++v) onto_copy[canon[v]] = first + v;
-  const std::vector<Hex> inside = stored_onto(stored, nv, onto_copy, first + nv, inner);
-  c.hexes.insert(c.hexes.end(), inside.begin(), inside.end());
+  c.hexes.insert(c.hexes.end(), p.hexes.begin(), p.hexes.end());
+  c.buffer_hexes = static_cast<int>(state.surface().size());
   c.table_hexes = static_cast<int>(inside.size());
-  c.num_vertices = first + table_vertices;
+  c.num_vertices = p.num_vertices;
   return c;
 }
 

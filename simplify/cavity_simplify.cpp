@@ -1,19 +1,21 @@
-// hexcp — simplify: simplifying a mesh by remeshing cavities (thesis 4.2).
+// hexcp — simplify: a mesh made smaller by remeshing cavities (thesis 4.2).
 #include "simplify/cavity_simplify.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <map>
-#include <optional>
 #include <random>
-#include <unordered_map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
 
-#include "mesh/ball_test.hpp"
-#include "mesh/error.hpp"
+#include "geometry/untangle.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "mesh/hex_pattern.hpp"
-#include "mesh/problem.hpp"
-#include "search/driver.hpp"
+#include "simplify/cavity.hpp"
+#include "simplify/cavity_remesh.hpp"
+#include "simplify/step_geometry.hpp"
 
 namespace hexcp {
 
@@ -21,204 +23,291 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The hexahedra on each face (by quad_key).
-using FaceHexes = std::unordered_map<std::uint64_t, std::vector<int>>;
-
-FaceHexes face_hexes(const std::vector<Hex>& hexes) {
-  FaceHexes f;
-  for (int k = 0; k < static_cast<int>(hexes.size()); ++k)
-    for (const Quad& q : hex_faces(hexes[k])) f[quad_key(q)].push_back(k);
-  return f;
-}
-
-/// Algorithm 3: n hexahedra grown from a random one by random ones sharing
-/// a face with those taken (fewer if none is left).
-std::vector<int> select_cavity(const std::vector<Hex>& hexes, const FaceHexes& faces, int n,
-                               std::mt19937_64& rng) {
-  std::vector<int> cavity{static_cast<int>(rng() % hexes.size())};
-  std::vector<char> in(hexes.size(), 0);
-  in[cavity[0]] = 1;
-  while (static_cast<int>(cavity.size()) < n) {
-    std::vector<int> next;
-    for (int k : cavity)
-      for (const Quad& q : hex_faces(hexes[k]))
-        for (int o : faces.at(quad_key(q)))
-          if (!in[o]) next.push_back(o);
-    if (next.empty()) break;
-    const int o = next[rng() % next.size()];
-    in[o] = 1;
-    cavity.push_back(o);
-  }
-  return cavity;
-}
-
-/// A cavity's surface, relabelled: local label i is vertex global[i].
-struct CavitySurface {
-  std::vector<Quad> quads;  ///< its faces that no other hexahedron of the cavity has
-  std::vector<int> global;
-  int interior = 0;         ///< vertices of the cavity off its surface
+struct Candidate {
+  std::vector<int> hexes;
+  CavitySeed seed = CavitySeed::Hexahedron;
+  bool compact = false;  ///< grown by the hexahedra sharing the most faces
 };
 
-CavitySurface surface_of(const std::vector<Hex>& hexes, const std::vector<int>& cavity) {
-  std::map<std::uint64_t, std::pair<int, Quad>> count;
-  for (int k : cavity)
-    for (const Quad& q : hex_faces(hexes[k])) {
-      auto& [n, quad] = count[quad_key(q)];
-      ++n;
-      quad = q;
-    }
+/// A cavity selected and ready to be searched, with the mesh's version it
+/// was taken from.
+struct Job {
+  Candidate c;
   CavitySurface s;
-  std::map<int, int> local;
-  for (const auto& [key, nq] : count) {
-    if (nq.first != 1) continue;
-    Quad q = nq.second;
-    for (int& v : q) {
-      const auto [at, fresh] = local.try_emplace(v, static_cast<int>(s.global.size()));
-      if (fresh) s.global.push_back(v);
-      v = at->second;
+  QuadMesh sphere;
+  Problem::OutsidePairs context;
+  std::uint64_t version = 0;
+};
+
+/// The run: workers each select a cavity (under the lock), search it (each
+/// its own Problem: no shared state), and put a result in place (under the
+/// lock) if the mesh has not changed since it was selected (else the result
+/// is dropped as stale: another worker's replacement changed the hexahedra).
+class Simplifier {
+ public:
+  Simplifier(const QuadMesh& boundary, SimplifyMesh mesh, const SimplifyOptions& opt, SimplifyStats* st,
+             const SimplifyCallback& on_better)
+      : b_(boundary), m_(std::move(mesh)), opt_(opt), st_(*st), on_better_(on_better), rng_(opt.seed),
+        index_(m_.hexes, m_.num_vertices), size_(std::max(2, opt.min_cavity)) {}
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  const SimplifyMesh& mesh() const { return m_; }
+
+  /// Runs opt.threads workers until the time, the target or the cavities
+  /// run out; `on_progress` is called from this thread.
+  void run(const SimplifyProgress& on_progress) {
+    std::vector<std::thread> workers;
+    std::atomic<int> running{std::max(1, opt_.threads)};
+    for (int t = 0; t < std::max(1, opt_.threads); ++t)
+      workers.emplace_back([&] {
+        work();
+        --running;
+      });
+    double last = 0;
+    while (running.load() > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!on_progress || opt_.progress_every_s <= 0 || seconds() - last < opt_.progress_every_s) continue;
+      last = seconds();
+      std::lock_guard<std::mutex> lock(mu_);
+      st_.hexes_after = static_cast<int>(m_.hexes.size());
+      st_.time_s = last;
+      on_progress(st_);
     }
-    s.quads.push_back(q);
+    for (std::thread& w : workers) w.join();
   }
-  std::vector<int> all;
-  for (int k : cavity) all.insert(all.end(), hexes[k].begin(), hexes[k].end());
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
-  s.interior = static_cast<int>(all.size()) - static_cast<int>(s.global.size());
-  return s;
-}
 
-/// The surface as a QuadMesh if it is one sphere (a closed oriented
-/// 2-manifold, one component, Euler characteristic 2).
-std::optional<QuadMesh> as_sphere(const CavitySurface& s) {
-  MeshData d;
-  d.source = "cavity";
-  d.points.assign(s.global.size(), Vec3{});
-  d.quads = s.quads;
-  try {
-    QuadMesh m = QuadMesh::from_data(d);
-    if (m.components().size() == 1 && m.components()[0].euler == 2) return m;
-  } catch (const InputError&) {
+  /// The cavity of opt.cavity, tried once.
+  void try_given() {
+    Candidate c;
+    c.hexes = opt_.cavity;
+    ++st_.cavities;
+    st_.largest_cavity = static_cast<int>(c.hexes.size());
+    if (std::optional<Job> job = prepare(c)) finish(*job, search(*job));
   }
-  return std::nullopt;
-}
 
-/// The mesh with labels renumbered compactly: the boundary's 0..nb-1 kept,
-/// the others in order of first use.
-std::vector<Hex> compacted(std::vector<Hex> hexes, int nb, int* num_vertices) {
-  std::unordered_map<int, int> to;
-  int next = nb;
-  for (Hex& h : hexes)
-    for (int& v : h) {
-      if (v < nb) continue;
-      const auto [at, fresh] = to.try_emplace(v, next);
-      if (fresh) ++next;
-      v = at->second;
-    }
-  *num_vertices = next;
-  return hexes;
-}
+ private:
+  bool go_on() const {
+    return !saturated_ && static_cast<int>(m_.hexes.size()) > std::max(1, opt_.stop_at) &&
+           seconds() < opt_.time_limit_s && !(opt_.interrupt && opt_.interrupt->load());
+  }
 
-/// The pairs of surface vertices (local labels) that an outside hexahedron
-/// relates, as (u, w, kind): 0 an edge, 1 a face diagonal, 2 an interior
-/// diagonal (cube::kind less one).
-std::vector<std::array<int, 3>> outside_pairs(const std::vector<Hex>& outside, const CavitySurface& s) {
-  std::unordered_map<int, int> local;
-  for (int i = 0; i < static_cast<int>(s.global.size()); ++i) local[s.global[i]] = i;
-  std::vector<std::array<int, 3>> pairs;
-  for (const Hex& h : outside)
-    for (int i = 0; i < 8; ++i)
-      for (int j = i + 1; j < 8; ++j) {
-        const auto a = local.find(h[i]), b = local.find(h[j]);
-        if (a != local.end() && b != local.end())
-          pairs.push_back({a->second, b->second, static_cast<int>(cube::kind[i][j]) - 1});
+  void work() {
+    for (;;) {
+      std::optional<Job> job;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (!go_on()) return;
+        const Candidate c = select();
+        ++st_.cavities;
+        st_.largest_cavity = std::max(st_.largest_cavity, static_cast<int>(c.hexes.size()));
+        job = prepare(c);
+        if (!job) failed();
       }
-  return pairs;
-}
-
-/// The mesh with the cavity remeshed by fewer hexahedra: the first mesh of
-/// its surface the exhaustive search finds that leaves a valid ball mesh;
-/// empty if none within the cavity's time.
-std::vector<Hex> remeshed(const QuadMesh& boundary, const std::vector<Hex>& hexes, int nv,
-                          const std::vector<int>& cavity, const CavitySurface& s, const QuadMesh& sphere,
-                          const SimplifyOptions& opt, int* out_nv) {
-  const int fewer = static_cast<int>(cavity.size()) - 1;
-  std::vector<char> in(hexes.size(), 0);
-  for (int k : cavity) in[k] = 1;
-  std::vector<Hex> outside;
-  for (std::size_t k = 0; k < hexes.size(); ++k)
-    if (!in[k]) outside.push_back(hexes[k]);
-  const int nloc = sphere.num_vertices();
-  const Problem pb(sphere, Limits{fewer, 4 * fewer}, outside_pairs(outside, s));
-  const ModelOptions mo;
-  SearchOptions so;
-  so.threads = 1;
-  so.time_limit_s = opt.cavity_time_s;
-  so.interrupt = opt.interrupt;
-  std::vector<Hex> result;
-  run_search(pb, mo, so, [&](std::uint64_t, const std::vector<Hex>& inside, int) {
-    std::vector<Hex> mesh = outside;
-    for (Hex h : inside) {
-      for (int& v : h) v = v < nloc ? s.global[v] : nv + (v - nloc);
-      mesh.push_back(h);
+      if (!job) continue;
+      const RemeshResult r = search(*job);
+      std::lock_guard<std::mutex> lock(mu_);
+      if (finish(*job, r)) succeeded();
+      else failed();
     }
-    int n = 0;
-    mesh = compacted(std::move(mesh), boundary.num_vertices(), &n);
-    std::string why;
-    if (!valid_ball_mesh(boundary, mesh, n, &why)) return true;  // try the next one
-    result = std::move(mesh);
-    *out_nv = n;
-    return false;
-  });
-  return result;
+  }
+
+  /// After an improvement: back to the smallest cavities.
+  void succeeded() {
+    size_ = std::max(2, opt_.min_cavity);
+    fails_ = 0;
+    tried_.clear();
+    new_in_cycle_ = 1;
+  }
+
+  /// After a cavity that did not improve: the next size once enough failed.
+  void failed() {
+    if (++fails_ < attempts()) return;
+    fails_ = 0;
+    if (size_ < opt_.max_cavity) {
+      ++size_;
+      return;
+    }
+    // A whole cycle of sizes without a cavity not tried before: nothing is left to try.
+    saturated_ = new_in_cycle_ == 0;
+    new_in_cycle_ = 0;
+    size_ = std::max(2, opt_.min_cavity);
+  }
+
+  int attempts() const {
+    if (opt_.attempts_per_size > 0) return opt_.attempts_per_size;
+    return std::max(10, 2 * static_cast<int>(m_.hexes.size()) / size_);
+  }
+
+  int random(int n) { return static_cast<int>(rng_() % static_cast<std::uint64_t>(n)); }
+
+  /// A cavity of about size_ hexahedra: half of them grown from a random
+  /// hexahedron, a quarter from a vertex's star, a quarter from an edge's;
+  /// half of them grown compact.
+  Candidate select() {
+    const int kind = random(4);
+    const int nb = b_.num_vertices(), nv = m_.num_vertices;
+    Candidate c;
+    if (kind == 2 && nv > nb) {
+      c.seed = CavitySeed::Vertex;
+      c.hexes = vertex_star(index_, nb + random(nv - nb));
+    } else if (kind == 3) {
+      const Hex& h = m_.hexes[random(static_cast<int>(m_.hexes.size()))];
+      const auto& e = cube::edges[random(12)];
+      c.seed = CavitySeed::Edge;
+      c.hexes = edge_star(m_.hexes, index_, h[e[0]], h[e[1]]);
+    }
+    if (c.hexes.empty() || static_cast<int>(c.hexes.size()) > opt_.max_cavity) {
+      c.seed = CavitySeed::Hexahedron;
+      c.hexes = {random(static_cast<int>(m_.hexes.size()))};
+    }
+    c.compact = random(2) == 0;
+    c.hexes = grow_cavity(m_.hexes, index_, c.hexes, size_, rng_, c.compact);
+    return c;
+  }
+
+  /// The cavity's sphere and context, if it is worth a search: not tried
+  /// since the last change, bounded by one sphere, with interior vertices.
+  std::optional<Job> prepare(const Candidate& c) {
+    std::vector<int> key = c.hexes;
+    std::sort(key.begin(), key.end());
+    if (!tried_.insert(key).second) {
+      ++st_.repeated;
+      return std::nullopt;
+    }
+    ++new_in_cycle_;
+    CavitySurface s = cavity_surface(m_.hexes, c.hexes);
+    if (c.hexes.size() < 2 || s.interior < std::max(1, opt_.min_interior)) return std::nullopt;
+    std::optional<QuadMesh> sphere = surface_sphere(s);
+    if (!sphere) return std::nullopt;
+    ++st_.spheres;
+    Problem::OutsidePairs context = cavity_context(m_.hexes, index_, c.hexes, s);
+    return Job{c, std::move(s), std::move(*sphere), std::move(context), version_};
+  }
+
+  /// The search of a job's cavity (no lock held: it reads the job only).
+  RemeshResult search(const Job& job) const {
+    RemeshOptions ro;
+    ro.time_limit_s = opt_.cavity.empty() ? std::min(opt_.cavity_time_s, std::max(0.0, opt_.time_limit_s - seconds()))
+                                          : opt_.cavity_time_s;
+    ro.vertex_slack = opt_.vertex_slack;
+    ro.parity_change = opt_.parity_change;
+    ro.context = opt_.context;
+    ro.table = opt_.table;
+    ro.shelling_time_s = opt_.shelling_time_s;
+    ro.interrupt = opt_.interrupt;
+    return remesh_cavity(job.sphere, job.context, static_cast<int>(job.c.hexes.size()), job.s.interior, ro);
+  }
+
+  /// The search's figures counted, and its mesh put in place if it found one
+  /// and the mesh is still the one the job was taken from.
+  bool finish(const Job& job, const RemeshResult& r) {
+    st_.nodes += r.nodes;
+    st_.search_s += r.time_s;
+    st_.not_balls += r.not_balls;
+    if (!r.found) {
+      ++(r.exhausted ? st_.exhausted : st_.timed_out);
+      return false;
+    }
+    if (job.version != version_) {
+      ++st_.stale;
+      return false;
+    }
+    return replace(job.c, job.s, r);
+  }
+
+  /// Puts the remeshing in place (with Keep: if it can be untangled).
+  bool replace(const Candidate& c, const CavitySurface& s, const RemeshResult& r) {
+    SimplifyMesh next;
+    std::vector<int> old;
+    next.hexes = replace_cavity(m_.hexes, c.hexes, s, r.hexes, b_.num_vertices(), &next.num_vertices, &old);
+    if (!check_hex_mesh(b_, next.hexes, next.num_vertices, 1).valid) {
+      ++st_.context_failures;  // with the context on, impossible (a bug)
+      return false;
+    }
+    SimplifyStep step{static_cast<int>(m_.hexes.size()), m_.num_vertices, static_cast<int>(c.hexes.size()),
+                      static_cast<int>(s.global.size()) + s.interior, static_cast<int>(s.quads.size()),
+                      static_cast<int>(r.hexes.size()), static_cast<int>(s.global.size()) + r.interior,
+                      seed_name(c.seed), r.by_shelling ? "shelling" : "search", r.nodes, r.time_s, 0, 0, -2};
+    if (opt_.geometry == SimplifyGeometry::Keep) {
+      StepGeometryOptions go;
+      go.time_limit_s = opt_.step_geometry_s;
+      StepGeometry g = place_after_step(m_.points, next.hexes, next.num_vertices, b_.num_vertices(), old,
+                                        s.global, go);
+      step.geometry_s = g.time_s;
+      if (!g.valid || g.quality.min < opt_.min_quality) {
+        ++st_.undone;
+        return false;
+      }
+      step.min_quality = g.quality.min;
+      next.points = std::move(g.points);
+    } else {
+      next.points = carry_points(m_.points, next.hexes, next.num_vertices, old);
+    }
+    m_ = std::move(next);
+    index_ = MeshIndex(m_.hexes, m_.num_vertices);
+    ++version_;
+    ++st_.replaced;
+    if (r.by_shelling) ++st_.by_shelling;
+    step.at_s = seconds();
+    st_.steps.push_back(step);
+    if (on_better_) on_better_(m_, step);
+    return true;
+  }
+
+  const QuadMesh& b_;
+  SimplifyMesh m_;
+  const SimplifyOptions& opt_;
+  SimplifyStats& st_;
+  const SimplifyCallback& on_better_;
+  std::mt19937_64 rng_;
+  MeshIndex index_;
+  int size_;
+  int fails_ = 0;
+  int new_in_cycle_ = 0;
+  bool saturated_ = false;
+  std::set<std::vector<int>> tried_;  ///< since the last change
+  std::uint64_t version_ = 0;          ///< replacements so far
+  std::mutex mu_;                      ///< the mesh, the schedule, the statistics
+  Clock::time_point start_ = Clock::now();
+};
+
+/// With Untangle: the result untangled once, from its points.
+void untangle_result(const QuadMesh& boundary, SimplifyMesh* m, const SimplifyOptions& opt, SimplifyStats* st) {
+  UntangleOptions uo;
+  uo.time_limit_s = opt.final_untangle_s;
+  const UntangleResult u = untangle(boundary.points(), m->hexes, m->num_vertices, uo, &m->points);
+  st->geometry_valid = u.success;
+  if (u.success) m->points = u.points;
 }
 
 }  // namespace
 
-std::vector<Hex> simplify_mesh(const QuadMesh& boundary, std::vector<Hex> hexes, int* num_vertices,
-                               const SimplifyOptions& opt, SimplifyStats* stats,
-                               const SimplifyCallback& on_better, const SimplifyProgress& on_progress) {
+SimplifyMesh simplify_mesh(const QuadMesh& boundary, SimplifyMesh mesh, const SimplifyOptions& options,
+                           SimplifyStats* stats, const SimplifyCallback& on_better,
+                           const SimplifyProgress& on_progress) {
+  SimplifyOptions opt = options;
+  opt.max_cavity = std::max(2, opt.max_cavity);
+  opt.min_cavity = std::clamp(opt.min_cavity, 2, opt.max_cavity);
   SimplifyStats st;
-  st.hexes_before = static_cast<int>(hexes.size());
-  const Clock::time_point start = Clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  std::mt19937_64 rng(opt.seed);
-  FaceHexes faces = face_hexes(hexes);
-  int size = std::max(2, opt.min_cavity);
-  auto go_on = [&] {
-    return static_cast<int>(hexes.size()) > std::max(1, opt.stop_at) && seconds() < opt.time_limit_s &&
-           !(opt.interrupt && opt.interrupt->load());
-  };
-  double last_progress = 0;
-  while (go_on()) {
-    if (on_progress && opt.progress_every_s > 0 && seconds() - last_progress >= opt.progress_every_s) {
-      last_progress = seconds();
-      st.hexes_after = static_cast<int>(hexes.size());
-      st.time_s = last_progress;
-      on_progress(st);
-    }
-    const std::vector<int> cavity = select_cavity(hexes, faces, size, rng);
-    size = size >= opt.max_cavity ? std::max(2, opt.min_cavity) : size + 1;
-    ++st.cavities;
-    const CavitySurface s = surface_of(hexes, cavity);
-    if (cavity.size() < 2 || s.interior < opt.min_interior) continue;
-    const std::optional<QuadMesh> sphere = as_sphere(s);
-    if (!sphere) continue;
-    ++st.spheres;
-    int n = 0;
-    std::vector<Hex> better = remeshed(boundary, hexes, *num_vertices, cavity, s, *sphere, opt, &n);
-    if (better.empty()) continue;
-    hexes = std::move(better);
-    *num_vertices = n;
-    faces = face_hexes(hexes);
-    ++st.replaced;
-    if (on_better) on_better(hexes, *num_vertices);
+  st.hexes_before = static_cast<int>(mesh.hexes.size());
+  if (mesh.points.size() < static_cast<std::size_t>(mesh.num_vertices))
+    mesh.points.resize(mesh.num_vertices);
+  for (int v = 0; v < boundary.num_vertices(); ++v) mesh.points[v] = boundary.points()[v];
+  Simplifier s(boundary, std::move(mesh), opt, &st, on_better);
+  if (!opt.cavity.empty()) s.try_given();
+  else s.run(on_progress);
+  SimplifyMesh out = s.mesh();
+  if (opt.geometry == SimplifyGeometry::Untangle) untangle_result(boundary, &out, opt, &st);
+  if (opt.geometry != SimplifyGeometry::None) {
+    st.quality = mesh_quality(out.points, out.hexes);
+    if (opt.geometry == SimplifyGeometry::Keep) st.geometry_valid = st.quality.valid();
   }
-  st.hexes_after = static_cast<int>(hexes.size());
-  st.vertices_after = *num_vertices;
+  st.hexes_after = static_cast<int>(out.hexes.size());
+  st.vertices_after = out.num_vertices;
   st.interrupted = opt.interrupt && opt.interrupt->load();
-  st.time_s = seconds();
+  st.time_s = s.seconds();
   if (stats) *stats = st;
-  return hexes;
+  return out;
 }
 
 }  // namespace hexcp

@@ -89,3 +89,7 @@ set_tests_properties(bench.shelling_smoke PROPERTIES TIMEOUT 60)
 add_test(NAME bench.trapezohedra_smoke COMMAND ${EXPECT_OUTPUT} "2 boundaries, every mesh a valid ball"
          python3 ${PROJECT_SOURCE_DIR}/bench/trapezohedra.py $<TARGET_FILE:hexcp> --smoke)
 set_tests_properties(bench.trapezohedra_smoke PROPERTIES TIMEOUT 180)
+# The simplification benchmark, in a smoke mode (the pentagonal trapezohedron's first mesh, 5 s).
+add_test(NAME bench.simplify_smoke COMMAND ${EXPECT_OUTPUT} "simplify: 1 meshes, every result valid"
+         python3 ${PROJECT_SOURCE_DIR}/bench/simplify.py $<TARGET_FILE:hexcp> --smoke)
+set_tests_properties(bench.simplify_smoke PROPERTIES TIMEOUT 180)

@@ -1,6 +1,6 @@
 """Reading and writing the MEDIT surfaces of the command-line tests: the
 points and the 0-based quads of a .mesh file (its hexahedra ignored), and a
-surface written back. Imported by the tests' Python snippets, with
+surface (with hexahedra, if given) written back. Imported by the tests' Python snippets, with
 tests/cli/lib on sys.path."""
 
 
@@ -21,8 +21,9 @@ def read(path):
     return points, quads
 
 
-def write(path, points, quads):
-    """A surface as a MEDIT file (coordinates written exactly, %r)."""
+def write(path, points, quads, hexes=()):
+    """A surface as a MEDIT file (coordinates written exactly, %r), with
+    hexahedra (0-based) if given."""
     with open(path, "w") as f:
         f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(points))
         for p in points:
@@ -30,4 +31,8 @@ def write(path, points, quads):
         f.write("Quadrilaterals\n%d\n" % len(quads))
         for q in quads:
             f.write("%d %d %d %d 0\n" % tuple(w + 1 for w in q))
+        if hexes:
+            f.write("Hexahedra\n%d\n" % len(hexes))
+            for h in hexes:
+                f.write(" ".join(str(v + 1) for v in h) + " 0\n")
         f.write("End\n")
