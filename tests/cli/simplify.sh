@@ -64,6 +64,20 @@ grep -q "CELLS 12 68" "$tmp/none.vtk" || fail "the .vtk output (10 quads and 2 h
 "$hexcp" mesh "$data/block_2x1x1.mesh" --simplify 5 --json -q > "$tmp/mesh.json" 2> /dev/null || fail "mesh --simplify exited $?"
 grep -q '"simplified_hexes"' "$tmp/mesh.json" || fail "mesh --simplify: no simplified_hexes"
 
+# Ctrl-C: the run stops with its summary (status 130) and the output holds the best mesh so far.
+"$hexcp" construct "$data/cube.mesh" -o "$tmp/cube-c.mesh" --geometry place --ball-max-hexes 0 > /dev/null 2>&1 ||
+  fail "construct the cube"
+"$hexcp" simplify "$data/cube.mesh" "$tmp/cube-c.mesh" -o "$tmp/cube-s.mesh" --geometry none --ball-max-hexes 0 \
+  --time-limit 600 --json > "$tmp/int.json" 2> "$tmp/int.err" &
+bg=$!
+for _ in $(seq 300); do [ -s "$tmp/cube-s.mesh" ] && break; sleep 0.2; done  # a first step written (else the input is)
+kill -INT $bg
+status=0; wait $bg || status=$?; bg=""
+[ $status = 130 ] || fail "simplify after SIGINT: exit $status, not 130: $(tail -3 "$tmp/int.err")"
+[ "$(json_get "$tmp/int.json" interrupted)" = True ] || fail "simplify after SIGINT: not said interrupted"
+"$hexcp" check "$data/cube.mesh" "$tmp/cube-s.mesh" > "$tmp/int.check" || fail "the interrupted run's mesh fails check"
+grep -q "valid: $(json_get "$tmp/int.json" hexes) hexahedra" "$tmp/int.check" || fail "the output is not the best mesh"
+
 # Bad input: exit 2, the file named, nothing written.
 expect_refusal() {  # WHAT PATTERN ARGS...
   local what=$1 pattern=$2; shift 2
