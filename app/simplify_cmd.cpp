@@ -1,5 +1,6 @@
 // hexcp — the command: simplify. A smaller mesh with the same boundary, by
-// remeshing cavities with the exhaustive search (thesis 4.2, Table 6.1;
+// remeshing cavities with the exhaustive search (and, with --table, the
+// shelling search) (thesis 4.2, Table 6.1;
 // simplify/cavity_simplify.hpp): parse, read and check, simplify (each
 // better mesh checked and written at once, so that Ctrl-C or a kill keeps
 // the best), report the steps as Table 6.1's rows.
@@ -187,6 +188,8 @@ SimplifyMesh read_input(const SimplifyArgs& a, QuadMesh* boundary, bool* mirrore
   *mirrored = r.mirrored;
   if (r.mirrored)
     for (Hex& h : d.hexes) h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
+  // The boundary's points are BOUNDARY's (to the bit) from here on.
+  for (int v = 0; v < boundary->num_vertices(); ++v) d.points[v] = boundary->points()[v];
   if (a.opt.geometry == SimplifyGeometry::Keep) {
     const QualityReport q = mesh_quality(d.points, d.hexes, 1);
     if (!q.valid()) {

@@ -40,7 +40,12 @@ void remesh_by_shelling(const QuadMesh& sphere, const Problem::OutsidePairs& con
       }
       r->found = r->by_shelling = true;
       r->hexes = it->hexes;
-      r->interior = it->num_vertices - sphere.num_vertices();
+      std::vector<int> labels;  // the interior labels used (the shelling's need not be compact)
+      for (const Hex& h : it->hexes)
+        for (int v : h)
+          if (v >= sphere.num_vertices()) labels.push_back(v);
+      std::sort(labels.begin(), labels.end());
+      r->interior = static_cast<int>(std::unique(labels.begin(), labels.end()) - labels.begin());
     }
   } catch (const InputError&) {  // a sphere the shelling engine refuses: nothing found
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <random>
 #include <mutex>
 #include <optional>
@@ -60,7 +61,12 @@ class Simplifier {
     std::atomic<int> running{std::max(1, opt_.threads)};
     for (int t = 0; t < std::max(1, opt_.threads); ++t)
       workers.emplace_back([&] {
-        work();
+        try {
+          work();
+        } catch (...) {  // ends every worker; rethrown below, in the caller's thread
+          std::lock_guard<std::mutex> lock(mu_);
+          if (!error_) error_ = std::current_exception();
+        }
         --running;
       });
     double last = 0;
@@ -74,6 +80,7 @@ class Simplifier {
       on_progress(st_);
     }
     for (std::thread& w : workers) w.join();
+    if (error_) std::rethrow_exception(error_);
   }
 
   /// The cavity of opt.cavity, tried once.
@@ -87,7 +94,7 @@ class Simplifier {
 
  private:
   bool go_on() const {
-    return !saturated_ && static_cast<int>(m_.hexes.size()) > std::max(1, opt_.stop_at) &&
+    return !saturated_ && !error_ && static_cast<int>(m_.hexes.size()) > std::max(1, opt_.stop_at) &&
            seconds() < opt_.time_limit_s && !(opt_.interrupt && opt_.interrupt->load());
   }
 
@@ -268,6 +275,7 @@ class Simplifier {
   std::set<std::vector<int>> tried_;  ///< since the last change
   std::uint64_t version_ = 0;          ///< replacements so far
   std::mutex mu_;                      ///< the mesh, the schedule, the statistics
+  std::exception_ptr error_;           ///< a worker's exception: every worker stops
   Clock::time_point start_ = Clock::now();
 };
 

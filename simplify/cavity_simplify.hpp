@@ -135,7 +135,9 @@ using SimplifyProgress = std::function<void(const SimplifyStats&)>;
 /// Simplifies a valid ball mesh of `boundary` (with Keep: its points valid,
 /// every hexahedron positive); the result is valid, a ball, over labels
 /// 0..num_vertices-1 (renumbered compactly, the boundary's kept), its
-/// boundary points those of the input.
+/// boundary points those of the input. An exception of a cavity's search
+/// (e.g. a surface beyond the model's labels) ends the run and is thrown
+/// here, from the caller's thread.
 SimplifyMesh simplify_mesh(const QuadMesh& boundary, SimplifyMesh mesh, const SimplifyOptions& opt,
                            SimplifyStats* stats = nullptr, const SimplifyCallback& on_better = {},
                            const SimplifyProgress& on_progress = {});
