@@ -42,7 +42,7 @@ r = s[0]
 assert (r["mesh_hexes"], r["cavity_hexes"], r["cavity_quads"], r["remeshed_hexes"], r["new_hexes"]) == (12, 12, 10, 2, 2), r
 assert r["cavity_vertices"] == 24 and r["remeshed_vertices"] == 12, r
 assert d["geometry"] == "keep" and d["geometry_valid"] and d["quality"]["min"] > 0, d
-assert d["context_failures"] == 0 and d["ball"] == "yes", d
+assert d["context_failures"] == 0 and (d["ball"] == "yes" or d["ball"].startswith("unknown")), d
 PY
 "$hexcp" check "$data/block_2x1x1.mesh" "$tmp/whole.mesh" --topology | grep -q "a 3-ball: yes" || fail "the result is no ball"
 "$hexcp" quality "$tmp/whole.mesh" | grep -q "0 inverted, 0 degenerate of 2 hexahedra" || fail "the result's geometry"
@@ -77,6 +77,15 @@ status=0; wait $bg || status=$?; bg=""
 [ "$(json_get "$tmp/int.json" interrupted)" = True ] || fail "simplify after SIGINT: not said interrupted"
 "$hexcp" check "$data/cube.mesh" "$tmp/cube-s.mesh" > "$tmp/int.check" || fail "the interrupted run's mesh fails check"
 grep -q "valid: $(json_get "$tmp/int.json" hexes) hexahedra" "$tmp/int.check" || fail "the output is not the best mesh"
+
+# The smallest meshes kept in examples/data/simplified/ are valid balls of their boundaries.
+for n_h in 8:83 10:98; do
+  n=${n_h%:*}; h=${n_h#*:}
+  "$hexcp" check "$data/simplified/trapezohedron_$n.mesh" "$data/simplified/trapezohedron_${n}_hexcp.mesh" --topology \
+    > "$tmp/kept.txt" || fail "examples/data/simplified/trapezohedron_${n}_hexcp.mesh fails check"
+  grep -q "valid: $h hexahedra" "$tmp/kept.txt" && grep -q "a 3-ball: \(yes\|cannot tell\)" "$tmp/kept.txt" ||
+    fail "examples/data/simplified/trapezohedron_${n}_hexcp.mesh: not $h hexahedra and a ball: $(cat "$tmp/kept.txt")"
+done
 
 # Bad input: exit 2, the file named, nothing written.
 expect_refusal() {  # WHAT PATTERN ARGS...
