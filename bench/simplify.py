@@ -20,8 +20,7 @@ import argparse, json, os, subprocess, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 from results_io import write_rows  # noqa: E402
-from trapezohedra import trapezohedron  # noqa: E402
-from make_examples import write_medit  # noqa: E402
+from trapezohedra import write_trapezohedron  # noqa: E402
 
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "data")
 # The thesis's figures: Table 6.1 (Yamakawa and Shimada's 88-element pyramid to 66 in a few minutes)
@@ -38,9 +37,7 @@ def last_json(p, cmd):
 
 
 def mesh_trapezohedron(a, n, d):
-    path = os.path.join(d, f"trapezohedron_{n}.mesh")
-    pts, quads = trapezohedron(n)
-    write_medit(path, [f"the {n}-gonal trapezohedron ({2 * n} kites), written by bench/simplify.py"], pts, quads)
+    path = write_trapezohedron(d, n, "bench/simplify.py")
     out = os.path.join(d, f"mesh_{n}")
     cmd = [a.hexcp, "mesh", path, "--table", a.table, "--time-limit", str(a.mesh_time), "-o", out,
            "--overwrite", "--json", "--quiet", "--no-construct"]

@@ -41,10 +41,16 @@ def trapezohedron(n):
     return pts, orient_outward_convex(pts, quads)
 
 
-def run(a, n, d):
+def write_trapezohedron(d, n, script):
+    """DIR/trapezohedron_N.mesh, its header naming the script that wrote it; its path."""
     path = os.path.join(d, f"trapezohedron_{n}.mesh")
     pts, quads = trapezohedron(n)
-    write_medit(path, [f"the {n}-gonal trapezohedron ({2 * n} kites), written by bench/trapezohedra.py"], pts, quads)
+    write_medit(path, [f"the {n}-gonal trapezohedron ({2 * n} kites), written by {script}"], pts, quads)
+    return path
+
+
+def run(a, n, d):
+    path = write_trapezohedron(d, n, "bench/trapezohedra.py")
     out_dir = os.path.join(d, f"mesh_{n}")
     cmd = [a.hexcp, "mesh", path, "--table", a.table, "--time-limit", str(a.time_limit), "-o", out_dir,
            "--overwrite", "--json", "--quiet", "--no-construct"] + (["--weights", a.weights] if a.weights else [])
